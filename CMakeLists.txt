@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(PlasticFit VERSION 0.1.0
+  DESCRIPTION "Personalised anatomy from MRI/CT scans with plastic strains and FEM"
+  HOMEPAGE_URL "https://plasticfit.example.org"
+  LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(PLASTICFIT_BUILD_GUI "Build the Qt application and the VTK viewers" ON)
+option(PLASTICFIT_BUILD_TESTS "Build the tests" ON)
+
+# Where tests find the real data shipped beside the project (../shared/data).
+set(PLASTICFIT_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real scans and files for tests")
+
+include(GNUInstallDirs)
+
+# --- dependencies (Debian 12 packages; see packaging/debian-packages.txt) ---
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CHOLMOD REQUIRED)
+find_package(TetGen REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOGDCM ITKIONRRD)
+set(PLASTICFIT_VTK_IO_COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOLegacy IOXML
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling ImagingCore ImagingMorphological)
+if(PLASTICFIT_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Gui Concurrent Test)
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${PLASTICFIT_VTK_IO_COMPONENTS}
+    GUISupportQt RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+    InteractionStyle InteractionWidgets ImagingColor ImagingGeneral)
+else()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${PLASTICFIT_VTK_IO_COMPONENTS})
+endif()
+
+# Warnings for our own code only.
+add_library(pf_warnings INTERFACE)
+target_compile_options(pf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
+
+add_subdirectory(core)
+add_subdirectory(io)
+if(PLASTICFIT_BUILD_GUI)
+  add_subdirectory(viewers)
+endif()
+add_subdirectory(app)
+add_subdirectory(resources)
+add_subdirectory(packaging)
+
+if(PLASTICFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

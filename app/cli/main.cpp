@@ -1,0 +1,21 @@
+#include "app/cli/commands.h"
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"PlasticFit command line: scans, meshes and fits without a display"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("plasticfit-cli ") + PLASTICFIT_VERSION);
+  pf::cli::add_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    // Subcommands run from their callbacks; a failure is one clear line on stderr.
+    std::cerr << "plasticfit-cli: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

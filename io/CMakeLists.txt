@@ -1,0 +1,8 @@
+# Qt-free file I/O shared by the CLI, the engine's tests and the app.
+add_library(pf_io_common STATIC file_error.cpp atomic_file.cpp)
+target_include_directories(pf_io_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pf_io_common PRIVATE pf_warnings)
+
+add_subdirectory(volume)   # ITK/GDCM: NIfTI and DICOM
+add_subdirectory(mesh)     # VTK's IO modules and our own parsers
+add_subdirectory(markers)  # Slicer markups, .fcsv, CSV

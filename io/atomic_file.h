@@ -1,0 +1,20 @@
+#pragma once
+// Writes that never leave a half-written file in place of a good one: write to a temporary
+// file beside the target, flush and fsync it, then rename it over the target.
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace pf {
+
+// Calls `write` with a stream to a temporary file and renames it to `path` on success.
+// Throws FileError naming `path` if writing, flushing or renaming fails; the old file survives.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+// For writers that need a file name (e.g. VTK's): `write` gets the temporary path to write to.
+void replace_file_atomically(const std::string& path,
+                             const std::function<void(const std::string& temporary)>& write);
+
+std::string read_text_file(const std::string& path);
+
+}  // namespace pf

@@ -1,0 +1,1 @@
+#include "io/markers/marker_io.h"

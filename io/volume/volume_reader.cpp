@@ -1,0 +1,1 @@
+#include "io/volume/volume_reader.h"

@@ -1,0 +1,1 @@
+# CPack: DEB and TGZ packages of the app and the CLI.

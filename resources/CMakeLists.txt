@@ -1,0 +1,1 @@
+# The demo case and desktop integration files.
