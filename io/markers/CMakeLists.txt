@@ -1,5 +1,8 @@
 add_library(pf_io_markers STATIC
-  marker_io.cpp
+  csv_text.cpp
+  fcsv.cpp
+  marker_csv.cpp
+  markups_json.cpp
 )
 target_include_directories(pf_io_markers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pf_io_markers PUBLIC pf_core pf_io_common

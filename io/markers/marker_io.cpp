@@ -1,1 +1,0 @@
-#include "io/markers/marker_io.h"
