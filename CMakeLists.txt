@@ -12,8 +12,11 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
-  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # Paths relative to the source tree, so a fresh clone elsewhere (CI) hits the same cache.
+  set(PLASTICFIT_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+    CCACHE_NOHASHDIR=true CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PLASTICFIT_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${PLASTICFIT_CCACHE})
 endif()
 
 option(PLASTICFIT_BUILD_GUI "Build the Qt application and the VTK viewers" ON)
@@ -28,12 +31,13 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(TetGen REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIOGDCM ITKIONRRD)
 set(PLASTICFIT_VTK_IO_COMPONENTS CommonCore CommonDataModel IOGeometry IOPLY IOLegacy IOXML
-  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling ImagingCore ImagingMorphological)
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling ImagingCore ImagingGeneral ImagingMorphological)
 if(PLASTICFIT_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Gui Concurrent Test)
   find_package(VTK 9.1 REQUIRED COMPONENTS ${PLASTICFIT_VTK_IO_COMPONENTS}
@@ -53,6 +57,11 @@ if(PLASTICFIT_BUILD_GUI)
   add_subdirectory(viewers)
 endif()
 add_subdirectory(app)
+if(PLASTICFIT_BUILD_GUI)
+  # `cmake --build --preset release --target demo`: open the app on the bundled demo case.
+  add_custom_target(demo COMMAND plasticfit --demo USES_TERMINAL
+    COMMENT "Opening PlasticFit on the demo case")
+endif()
 add_subdirectory(resources)
 add_subdirectory(packaging)
 

@@ -7,4 +7,10 @@ namespace pf::cli {
 // `info VOLUME [--voxel I J K] [--series UID]`: geometry of a scan as JSON.
 void add_info_command(CLI::App& app);
 
+// `surface MASK... -o OUT`: a closed template surface from masks or probability maps.
+void add_surface_command(CLI::App& app);
+
+// `mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q]`: tetrahedralize a closed surface.
+void add_mesh_command(CLI::App& app);
+
 }  // namespace pf::cli

@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("plasticfit-cli ") + PLASTICFIT_VERSION);
   pf::cli::add_info_command(app);
+  pf::cli::add_mesh_command(app);
+  pf::cli::add_surface_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,19 @@
+#pragma once
+// A closed, smooth organ surface from a mask or probability map: how templates (and the demo's
+// brain template) are made from segmentations.
+#include "core/binary_mask.h"
+#include "core/mesh.h"
+
+namespace pf {
+
+struct MaskSurfaceOptions {
+  double smoothing_mm = 2.0;    // Gaussian sigma applied to the mask before iso-surfacing
+  double resample_mm = 2.0;     // grid spacing of the iso-surface
+  int target_vertices = 3000;   // decimate to about this many vertices (0: keep all)
+};
+
+// The boundary of the mask's largest component with its cavities filled, in LPS mm, as one
+// closed manifold shell with outward-facing triangles. Throws std::runtime_error otherwise.
+Mesh mask_surface(const BinaryMask& mask, const MaskSurfaceOptions& options);
+
+}  // namespace pf
