@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace pf {
@@ -51,8 +52,16 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   });
 }
 
+void require_replaceable(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) == 0 && !S_ISREG(status.st_mode)) {
+    throw FileError(path, "exists and is not a regular file; not replacing it");
+  }
+}
+
 void replace_file_atomically(const std::string& path,
                              const std::function<void(const std::string& temporary)>& write) {
+  require_replaceable(path);
   const std::string temporary = temporary_name(path);
   try {
     write(temporary);

@@ -15,6 +15,11 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 void replace_file_atomically(const std::string& path,
                              const std::function<void(const std::string& temporary)>& write);
 
+// Throws FileError when `path` exists but is not a regular file: an atomic write renames over
+// the target, which must never replace a device (/dev/full), a FIFO or a folder. The writers
+// below check it themselves; call it to check several targets before writing any of them.
+void require_replaceable(const std::string& path);
+
 std::string read_text_file(const std::string& path);
 
 }  // namespace pf
