@@ -1,0 +1,83 @@
+// `mesh SURFACE -o OUT.vtu`: the tetrahedral mesh of a closed template surface (TetGen).
+#include "app/cli/commands.h"
+#include "core/mesh_topology.h"
+#include "core/surface_check.h"
+#include "core/tet_mesher.h"
+#include "core/tet_quality.h"
+#include "io/mesh/mesh_io.h"
+
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace pf::cli {
+
+namespace {
+
+struct MeshArgs {
+  std::string input;
+  std::string output;
+  TetMeshOptions options;
+};
+
+void run_mesh(const MeshArgs& args) {
+  Mesh surface = read_mesh(args.input);
+  Mesh mesh;
+  try {
+    // Surfaces exported with inward normals are common and harmless to fix: the boundary faces
+    // of the tet mesh must face outwards, so flip them and say so.
+    if (surface.triangles.rows() > 0 &&
+        analyze_surface(surface.vertices, surface.triangles).closed_manifold() &&
+        enclosed_volume(surface.vertices, surface.triangles) < 0.0) {
+      surface.triangles = flipped_orientation(surface.triangles);
+      if (surface.has_uvs()) surface.uv_triangles = flipped_orientation(surface.uv_triangles);
+      std::cout << args.input << ": triangles faced inwards; flipped them\n";
+    }
+    mesh = tetrahedralize_surface(surface.vertices, surface.triangles, args.options);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(args.input + ": " + e.what());
+  }
+  mesh.uvs = surface.uvs;
+  mesh.uv_triangles = surface.uv_triangles;
+  write_mesh(args.output, mesh);
+  const TetQuality quality = tet_quality(mesh.vertices, mesh.tets);
+  std::cout << args.output << ": " << mesh.vertices.rows() << " vertices ("
+            << surface.vertices.rows() << " on the surface), " << mesh.tets.rows() << " tets, "
+            << mesh.triangles.rows() << " boundary triangles, min dihedral angle "
+            << quality.min_dihedral_degrees << " deg, volume " << quality.total_volume / 1000.0
+            << " ml\n";
+  if (args.options.max_volume > 0.0) {
+    const Eigen::VectorXd volumes = signed_volumes(mesh.vertices, mesh.tets);
+    const long oversized = (volumes.array() > args.options.max_volume).count();
+    if (oversized > 0) {
+      std::cout << "note: " << oversized << " tets at the surface exceed --max-volume (largest "
+                << volumes.maxCoeff() << " mm^3): the surface is kept unsplit, so a finer "
+                << "surface is needed to refine them\n";
+    }
+  }
+}
+
+}  // namespace
+
+void add_mesh_command(CLI::App& app) {
+  auto args = std::make_shared<MeshArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "mesh", "Fill a closed surface with tetrahedra, keeping its vertices and triangles");
+  cmd->add_option("surface", args->input, "Closed surface (.obj, .stl, .ply, .vtk, .vtp)")
+      ->required();
+  cmd->add_option("-o,--output", args->output, "Tet mesh to write (.vtu, .vtk, .node, .veg)")
+      ->required();
+  cmd->add_option("--max-volume", args->options.max_volume,
+                  "Largest tet volume in mm^3 (0: no bound)")
+      ->capture_default_str();
+  cmd->add_option("--min-ratio", args->options.min_ratio,
+                  "Radius-edge ratio bound of the quality refinement (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--min-dihedral", args->options.min_dihedral_degrees,
+                  "Dihedral angle bound of the quality refinement in degrees (0: none)")
+      ->capture_default_str();
+  cmd->callback([args] { run_mesh(*args); });
+}
+
+}  // namespace pf::cli

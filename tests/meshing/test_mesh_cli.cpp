@@ -1,0 +1,127 @@
+// plasticfit-cli mesh, run as a user would: an OBJ in, a VTU out, a summary or one error line.
+#include "core/mesh_topology.h"
+#include "core/tet_boundary.h"
+#include "core/tet_quality.h"
+#include "io/mesh/mesh_io.h"
+#include "tests/meshing/test_surfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kOutput = fs::path(PLASTICFIT_TEST_OUTPUT) / "meshing_cli";
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run_cli(const std::string& arguments) {
+  fs::create_directories(kOutput);
+  const fs::path out = kOutput / "stdout.txt", err = kOutput / "stderr.txt";
+  const std::string command = std::string("\"") + PLASTICFIT_CLI + "\" " + arguments + " >\"" +
+                              out.string() + "\" 2>\"" + err.string() + "\"";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_all(out), read_all(err)};
+}
+
+// OBJ text written by hand, so the test does not depend on the writer it checks against.
+fs::path write_obj(const std::string& name, const Mesh& mesh) {
+  fs::create_directories(kOutput);
+  const fs::path path = kOutput / name;
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+    out << "v " << mesh.vertices(v, 0) << ' ' << mesh.vertices(v, 1) << ' ' << mesh.vertices(v, 2)
+        << '\n';
+  }
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    out << "f " << mesh.triangles(t, 0) + 1 << ' ' << mesh.triangles(t, 1) + 1 << ' '
+        << mesh.triangles(t, 2) + 1 << '\n';
+  }
+  return path;
+}
+
+TEST(MeshCommand, WritesATetMeshThatKeepsTheSurface) {
+  const Mesh sphere = test::icosphere(2, 30.0);
+  const fs::path input = write_obj("sphere.obj", sphere);
+  const fs::path output = kOutput / "sphere.vtu";
+  fs::remove(output);
+  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() +
+                          "\" --max-volume 500 --min-ratio 1.4");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("162 on the surface"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("min dihedral angle"), std::string::npos) << run.out;
+
+  const Mesh mesh = read_mesh(output.string());
+  ASSERT_GT(mesh.tets.rows(), 0);
+  ASSERT_GE(mesh.vertices.rows(), sphere.vertices.rows());
+  // OBJ and VTU both hold doubles: the surface vertices come back in order, to round-off.
+  EXPECT_LT((mesh.vertices.topRows(sphere.vertices.rows()) - sphere.vertices).cwiseAbs().maxCoeff(),
+            1e-12);
+  const TetQuality quality = tet_quality(mesh.vertices, mesh.tets);
+  EXPECT_EQ(quality.inverted, 0);
+  const double enclosed = enclosed_volume(sphere.vertices, sphere.triangles);
+  EXPECT_NEAR(quality.total_volume, enclosed, 1e-9 * enclosed);
+  EXPECT_EQ(tet_boundary_faces(mesh.tets).size(),
+            static_cast<std::size_t>(sphere.triangles.rows()));
+  EXPECT_NE(run.out.find(std::to_string(mesh.tets.rows()) + " tets"), std::string::npos) << run.out;
+}
+
+TEST(MeshCommand, InwardSurfaceIsFlippedWithANote) {
+  Mesh sphere = test::icosphere(1, 10.0);
+  sphere.triangles.col(1).swap(sphere.triangles.col(2));
+  const fs::path input = write_obj("inward.obj", sphere);
+  const fs::path output = kOutput / "inward.vtu";
+  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() + "\"");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("faced inwards; flipped"), std::string::npos) << run.out;
+  const Mesh mesh = read_mesh(output.string());
+  EXPECT_EQ(tet_quality(mesh.vertices, mesh.tets).inverted, 0);
+  EXPECT_NEAR(tet_quality(mesh.vertices, mesh.tets).total_volume,
+              -enclosed_volume(sphere.vertices, sphere.triangles), 1e-9);
+}
+
+TEST(MeshCommand, OpenSurfaceFailsWithOneLineNamingTheFile) {
+  Mesh sphere = test::icosphere(1, 10.0);
+  sphere.triangles.conservativeResize(sphere.triangles.rows() - 1, 3);
+  const fs::path input = write_obj("open.obj", sphere);
+  const fs::path output = kOutput / "open.vtu";
+  fs::remove(output);
+  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() + "\"");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(input.string() + ": "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("boundary edges (holes)"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST(MeshCommand, MissingFileIsNamed) {
+  const std::string missing = (kOutput / "no-such-surface.obj").string();
+  const CliRun run =
+      run_cli("mesh \"" + missing + "\" -o \"" + (kOutput / "x.vtu").string() + "\"");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find(missing), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace pf
