@@ -1,1 +1,27 @@
-# The Qt application.
+# The Qt application `plasticfit`. Everything but main() is a library the GUI tests link.
+add_library(pf_gui_app STATIC
+  command_line.cpp
+  demo_files.cpp
+  dicom_series_dialog.cpp
+  file_kinds.cpp
+  file_opening.cpp
+  main_window.cpp
+  recent_files.cpp
+)
+set_target_properties(pf_gui_app PROPERTIES AUTOMOC ON)
+target_include_directories(pf_gui_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pf_gui_app PRIVATE
+  PLASTICFIT_SOURCE_DEMO_DIR="${PROJECT_SOURCE_DIR}/resources/demo"
+  PLASTICFIT_INSTALLED_DEMO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/plasticfit/demo"
+  PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
+  PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(pf_gui_app
+  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_common Qt5::Widgets
+  PRIVATE pf_warnings)
+
+add_executable(plasticfit main.cpp)
+set_target_properties(plasticfit PROPERTIES AUTOMOC ON)
+target_compile_definitions(plasticfit PRIVATE PLASTICFIT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(plasticfit PRIVATE pf_gui_app ${VTK_LIBRARIES} pf_warnings)
+vtk_module_autoinit(TARGETS plasticfit MODULES ${VTK_LIBRARIES})
+install(TARGETS plasticfit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,157 @@
+// MainWindow: opening scans and meshes (menus, command line, drag-and-drop, recent files).
+#include "app/gui/demo_files.h"
+#include "app/gui/dicom_series_dialog.h"
+#include "app/gui/file_kinds.h"
+#include "app/gui/main_window.h"
+#include "app/gui/recent_files.h"
+#include "io/file_error.h"
+#include "io/mesh/mesh_io.h"
+#include "io/volume/volume_reader.h"
+#include "viewers/viewer_scene.h"
+
+#include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QStatusBar>
+#include <QUrl>
+
+#include <exception>
+#include <memory>
+
+namespace pf {
+namespace {
+
+// Long reads show a busy cursor; the guard restores it however the read ends.
+class BusyCursor {
+ public:
+  BusyCursor() {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    // Paint the window and the "Reading..." message before the read blocks the event loop.
+    QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  }
+  ~BusyCursor() { QApplication::restoreOverrideCursor(); }
+};
+
+QStringList to_qt(const std::vector<std::string>& lines) {
+  QStringList result;
+  for (const std::string& line : lines) result << QString::fromStdString(line);
+  return result;
+}
+
+}  // namespace
+
+bool MainWindow::openVolume(const QString& path, const QString& series_uid) {
+  std::shared_ptr<Volume> volume;
+  statusBar()->showMessage(QString("Reading %1...").arg(path));
+  try {
+    const BusyCursor busy;
+    VolumeReadOptions options;
+    options.series_uid = series_uid.toStdString();
+    volume = std::make_shared<Volume>(read_volume(path.toStdString(), options));
+  } catch (const std::exception& error) {
+    reportError(QString("Could not open the scan.\n%1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+  scene_->setVolume(volume);
+  add_recent_file(path);
+  updateRecentMenu();
+  setWindowTitle(QString("PlasticFit - %1").arg(QFileInfo(path).fileName()));
+  statusBar()->showMessage(QString("Opened %1 (%2 x %3 x %4 voxels)")
+                               .arg(path)
+                               .arg(volume->size[0])
+                               .arg(volume->size[1])
+                               .arg(volume->size[2]));
+  reportWarnings(path, to_qt(volume->warnings));
+  return true;
+}
+
+bool MainWindow::openMesh(const QString& path) {
+  statusBar()->showMessage(QString("Reading %1...").arg(path));
+  try {
+    const BusyCursor busy;
+    const Mesh mesh = read_mesh(path.toStdString());
+    scene_->addMesh(mesh, QFileInfo(path).fileName());
+  } catch (const std::exception& error) {
+    reportError(QString("Could not open the mesh.\n%1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+  add_recent_file(path);
+  updateRecentMenu();
+  statusBar()->showMessage(QString("Opened %1").arg(path));
+  return true;
+}
+
+bool MainWindow::openPath(const QString& path) {
+  switch (file_kind(path)) {
+    case FileKind::Volume: return openVolume(path);
+    case FileKind::Mesh: return openMesh(path);
+    case FileKind::Unknown: break;
+  }
+  reportError(QString("%1: not a scan (.nii, .nii.gz, DICOM) or a mesh file").arg(path));
+  return false;
+}
+
+bool MainWindow::openDemo() {
+  const DemoFiles demo = find_demo_files(QCoreApplication::applicationDirPath());
+  if (demo.scan.isEmpty()) {
+    reportError(QString("The demo files (%1, %2) were not found in any of:\n%3")
+                    .arg(demo_scan_name, demo_mesh_name,
+                         demo_folder_candidates(QCoreApplication::applicationDirPath())
+                             .join('\n')));
+    return false;
+  }
+  scene_->removeAllMeshes();
+  return openVolume(demo.scan) && openMesh(demo.mesh);
+}
+
+void MainWindow::chooseVolume() {
+  const QString path = QFileDialog::getOpenFileName(this, "Open scan", {}, volume_file_filter());
+  if (!path.isEmpty()) openVolume(path);
+}
+
+void MainWindow::chooseDicomFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(this, "Open DICOM folder");
+  if (folder.isEmpty()) return;
+  std::vector<DicomSeriesInfo> series;
+  try {
+    const BusyCursor busy;
+    series = list_dicom_series(folder.toStdString());
+  } catch (const std::exception& error) {
+    reportError(QString("Could not open the DICOM folder.\n%1")
+                    .arg(QString::fromStdString(error.what())));
+    return;
+  }
+  QString uid;
+  if (series.size() > 1) {
+    uid = choose_dicom_series(series, this);
+    if (uid.isEmpty()) return;
+  }
+  openVolume(folder, uid);
+}
+
+void MainWindow::chooseMeshes() {
+  const QStringList paths =
+      QFileDialog::getOpenFileNames(this, "Open template meshes", {}, mesh_file_filter());
+  for (const QString& path : paths) openMesh(path);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  // The scan first, so meshes dropped with it are shown over it.
+  QStringList volumes, meshes;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!url.isLocalFile()) continue;
+    const QString path = url.toLocalFile();
+    (file_kind(path) == FileKind::Volume ? volumes : meshes) << path;
+  }
+  for (const QString& path : volumes + meshes) openPath(path);
+  event->acceptProposedAction();
+}
+
+}  // namespace pf

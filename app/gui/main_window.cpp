@@ -1,0 +1,147 @@
+#include "app/gui/main_window.h"
+
+#include "app/gui/recent_files.h"
+#include "viewers/four_up_view.h"
+#include "viewers/slice_view.h"
+#include "viewers/viewer_scene.h"
+#include "viewers/window_level.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QStatusBar>
+
+namespace pf {
+namespace {
+
+const char* const mouse_and_keys_help =
+    "<b>Slice views</b> (axial, coronal, sagittal; radiological display as in 3D Slicer)<br>"
+    "Left click or drag: move the linked cursor (all views follow)<br>"
+    "Mouse wheel, Up/Down, Page Up/Page Down: previous/next slice (one voxel spacing)<br>"
+    "Shift + left drag: window/level (right = wider window, up = brighter)<br>"
+    "Middle drag: pan &nbsp; Right drag or Ctrl + wheel: zoom<br>"
+    "R: reset all views<br><br>"
+    "<b>3D view</b><br>Left drag: rotate &nbsp; Middle drag: pan &nbsp; Wheel or right drag: zoom";
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), scene_(new ViewerScene(this)), views_(new FourUpView(scene_, this)) {
+  setWindowTitle("PlasticFit");
+  setObjectName("main_window");
+  setCentralWidget(views_);
+  setAcceptDrops(true);
+  resize(1400, 1000);
+
+  messages_view_ = new QPlainTextEdit;
+  messages_view_->setReadOnly(true);
+  messages_dock_ = new QDockWidget("Messages", this);
+  messages_dock_->setObjectName("messages_dock");
+  messages_dock_->setWidget(messages_view_);
+  addDockWidget(Qt::BottomDockWidgetArea, messages_dock_);
+  messages_dock_->hide();
+
+  position_label_ = new QLabel;
+  position_label_->setObjectName("position_label");
+  statusBar()->addPermanentWidget(position_label_);
+  for (SliceOrientation orientation : all_slice_orientations)
+    connect(views_->sliceView(orientation), &SliceView::hovered, this, &MainWindow::showHovered);
+
+  createMenus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("Open &scan...", this, &MainWindow::chooseVolume, QKeySequence::Open);
+  file->addAction("Open &DICOM folder...", this, &MainWindow::chooseDicomFolder);
+  file->addAction("Open &mesh...", this, &MainWindow::chooseMeshes, QKeySequence("Ctrl+M"));
+  recent_menu_ = file->addMenu("&Recent files");
+  updateRecentMenu();
+  file->addAction("Open d&emo", this, &MainWindow::openDemo);
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Reset views", views_, &FourUpView::resetViews, QKeySequence("R"));
+  QMenu* contrast = view->addMenu("&Window/level");
+  contrast->addAction("&Auto (1st-99th percentile)", this, [this] {
+    if (scene_->volume()) scene_->setWindowLevel(percentile_window_level(*scene_->volume()));
+  });
+  for (const WindowLevelPreset& preset : ct_window_level_presets()) {
+    const QString name = QString("%1 (W%2/L%3)")
+                             .arg(QString::fromStdString(preset.name))
+                             .arg(preset.value.window)
+                             .arg(preset.value.level);
+    const WindowLevel value = preset.value;
+    contrast->addAction(name, this, [this, value] { scene_->setWindowLevel(value); });
+  }
+  view->addAction(messages_dock_->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&Mouse and keys", this, [this] {
+    QMessageBox::information(this, "Mouse and keys", mouse_and_keys_help);
+  });
+}
+
+void MainWindow::updateRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = recent_files();
+  for (const QString& path : files)
+    recent_menu_->addAction(path, this, [this, path] { openPath(path); });
+  if (!files.isEmpty()) {
+    recent_menu_->addSeparator();
+    recent_menu_->addAction("Clear", this, [this] {
+      clear_recent_files();
+      updateRecentMenu();
+    });
+  }
+  recent_menu_->setEnabled(!files.isEmpty());
+}
+
+QString MainWindow::positionText() const { return position_label_->text(); }
+
+void MainWindow::showHovered(const Eigen::Vector3d& lps) {
+  float value = 0.0f;
+  const QString intensity =
+      scene_->intensityAt(lps, &value) ? QString::number(value, 'g', 5) : QString("outside");
+  position_label_->setText(QString("LPS (%1, %2, %3) mm   intensity %4")
+                               .arg(lps.x(), 0, 'f', 1)
+                               .arg(lps.y(), 0, 'f', 1)
+                               .arg(lps.z(), 0, 'f', 1)
+                               .arg(intensity));
+}
+
+void MainWindow::appendMessage(const QString& text) {
+  messages_ << text;
+  messages_view_->appendPlainText(text);
+  if (messages_dock_->isHidden()) {
+    messages_dock_->show();
+    // A few lines are enough; the views keep the room.
+    resizeDocks({messages_dock_}, {110}, Qt::Vertical);
+  }
+}
+
+void MainWindow::reportError(const QString& text) {
+  appendMessage("Error: " + text);
+  statusBar()->clearMessage();
+  // Window-modal and non-blocking: loading continues to work from scripts and tests.
+  auto* box = new QMessageBox(QMessageBox::Critical, "PlasticFit", text, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::reportWarnings(const QString& path, const QStringList& warnings) {
+  for (const QString& warning : warnings) appendMessage(path + ": " + warning);
+  if (!warnings.isEmpty())
+    statusBar()->showMessage(QString("%1 warning(s) while reading %2: see Messages")
+                                 .arg(warnings.size())
+                                 .arg(path));
+}
+
+}  // namespace pf

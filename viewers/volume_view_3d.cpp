@@ -1,0 +1,123 @@
+#include "viewers/volume_view_3d.h"
+
+#include "viewers/render_widget.h"
+#include "viewers/slice_image.h"
+#include "viewers/viewer_scene.h"
+
+#include <QKeyEvent>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkImageActor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <vector>
+
+namespace pf {
+
+struct VolumeView3D::Impl {
+  ViewerScene* scene;
+  RenderWidget view;
+  std::vector<std::unique_ptr<SliceImage>> planes;
+  std::vector<vtkSmartPointer<vtkActor>> surfaces;
+
+  explicit Impl(ViewerScene* s) : scene(s) {
+    for (SliceOrientation orientation : all_slice_orientations)
+      planes.push_back(std::make_unique<SliceImage>(orientation));
+  }
+
+  void rebuildSurfaces() {
+    for (auto& actor : surfaces) view.renderer->RemoveActor(actor);
+    surfaces.clear();
+    for (int m = 0; m < scene->meshCount(); ++m) {
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetInputData(scene->meshSurface(m));
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      const QColor color = scene->meshColor(m);
+      actor->GetProperty()->SetColor(color.redF(), color.greenF(), color.blueF());
+      // Translucent so the slice planes stay visible through the template.
+      actor->GetProperty()->SetOpacity(0.6);
+      view.renderer->AddActor(actor);
+      surfaces.push_back(actor);
+    }
+  }
+
+  void resetCamera() {
+    vtkCamera* camera = view.renderer->GetActiveCamera();
+    // Seen from the front (anterior = -y in LPS), a little from the patient's left and above so
+    // all three planes show, head up.
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(0.5, -1, 0.4);
+    camera->SetViewUp(0, 0, 1);
+    view.renderer->ResetCamera();
+  }
+
+  void render() { view.widget->renderWindow()->Render(); }
+};
+
+VolumeView3D::VolumeView3D(ViewerScene* scene, QWidget* parent)
+    : QWidget(parent), impl_(std::make_unique<Impl>(scene)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  impl_->view = make_render_widget(this);
+  layout->addWidget(impl_->view.widget);
+  impl_->view.renderer->SetBackground(0.1, 0.1, 0.15);
+  impl_->view.widget->interactor()->SetInteractorStyle(
+      vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New());
+  impl_->view.widget->installEventFilter(this);
+  setObjectName("view_3d");
+  for (auto& plane : impl_->planes) impl_->view.renderer->AddViewProp(plane->actor());
+
+  connect(scene, &ViewerScene::volumeChanged, this, [this] {
+    for (auto& plane : impl_->planes) {
+      plane->setVolume(impl_->scene->volume(), impl_->scene->voxelImage());
+      plane->setPlanePoint(impl_->scene->cursor());
+    }
+    impl_->resetCamera();
+    impl_->render();
+  });
+  connect(scene, &ViewerScene::meshesChanged, this, [this] {
+    impl_->rebuildSurfaces();
+    if (!impl_->scene->volume()) impl_->resetCamera();
+    impl_->render();
+  });
+  connect(scene, &ViewerScene::cursorChanged, this, [this](const Eigen::Vector3d& lps) {
+    for (auto& plane : impl_->planes) plane->setPlanePoint(lps);
+    impl_->view.renderer->ResetCameraClippingRange();
+    impl_->render();
+  });
+  connect(scene, &ViewerScene::windowLevelChanged, this, [this] {
+    for (auto& plane : impl_->planes) plane->setWindowLevel(impl_->scene->windowLevel());
+    impl_->render();
+  });
+}
+
+VolumeView3D::~VolumeView3D() = default;
+
+QWidget* VolumeView3D::renderArea() const { return impl_->view.widget; }
+
+void VolumeView3D::resetView() {
+  impl_->resetCamera();
+  impl_->render();
+}
+
+QImage VolumeView3D::renderedImage() const { return render_widget_image(impl_->view); }
+
+bool VolumeView3D::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == impl_->view.widget && event->type() == QEvent::KeyPress &&
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_R) {
+    resetView();
+    return true;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace pf

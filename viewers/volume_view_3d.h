@@ -1,0 +1,34 @@
+#pragma once
+// The 3D view of a ViewerScene: the three slice planes (textured with the scan) at the linked
+// cursor and the template meshes as surfaces, in LPS mm. Rotate with the left mouse button,
+// pan with the middle one, zoom with the wheel or right drag; R resets the view (seen from the
+// front, a little from the left and above, head up).
+#include <QImage>
+#include <QWidget>
+
+#include <memory>
+
+namespace pf {
+
+class ViewerScene;
+
+class VolumeView3D : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit VolumeView3D(ViewerScene* scene, QWidget* parent = nullptr);
+  ~VolumeView3D() override;
+
+  QWidget* renderArea() const;
+  void resetView();
+  QImage renderedImage() const;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pf
