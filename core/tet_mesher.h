@@ -12,7 +12,9 @@ struct TetMeshOptions {
   // TetGen's refinement is not guaranteed to stop below 1.0, so smaller values are refused.
   double min_ratio = 1.5;
   // Dihedral angle bound of the refinement in degrees (the second number of -q); 0 = none.
-  double min_dihedral_degrees = 0.0;
+  // Tets next to the kept surface cannot always be refined, so this is a goal, not a bound;
+  // 10 degrees keeps the FEM well conditioned on good surfaces at a modest tet count.
+  double min_dihedral_degrees = 10.0;
 };
 
 // Tetrahedralizes the volume bounded by a surface that passes check_surface_for_meshing. The

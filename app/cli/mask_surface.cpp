@@ -1,5 +1,6 @@
 #include "app/cli/mask_surface.h"
 
+#include "core/isotropic_remesh.h"
 #include "core/mesh_topology.h"
 
 #include <vtkCellArray.h>
@@ -138,7 +139,12 @@ Mesh mask_surface(const BinaryMask& input, const MaskSurfaceOptions& options) {
   relax->FeatureEdgeSmoothingOff();
   relax->Update();
 
-  Mesh mesh = to_mesh(relax->GetOutput(), direction, origin);
+  const Mesh relaxed = to_mesh(relax->GetOutput(), direction, origin);
+  const int vertex_count = options.target_vertices > 0 ? options.target_vertices
+                                                       : static_cast<int>(relaxed.vertices.rows());
+  Mesh mesh = remesh_isotropic(
+      relaxed.vertices, relaxed.triangles,
+      edge_length_for_vertex_count(surface_area(relaxed.vertices, relaxed.triangles), vertex_count));
   if (enclosed_volume(mesh.vertices, mesh.triangles) < 0) {
     mesh.triangles.col(1).swap(mesh.triangles.col(2));
   }

@@ -13,7 +13,8 @@ struct MaskSurfaceOptions {
 };
 
 // The boundary of the mask's largest component with its cavities filled, in LPS mm, as one
-// closed manifold shell with outward-facing triangles. Throws std::runtime_error otherwise.
+// closed manifold shell of near-equilateral, outward-facing triangles (iso-surface, decimation,
+// smoothing, then isotropic remeshing). Throws std::runtime_error otherwise.
 Mesh mask_surface(const BinaryMask& mask, const MaskSurfaceOptions& options);
 
 }  // namespace pf

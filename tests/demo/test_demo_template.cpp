@@ -2,6 +2,9 @@
 // manifold brain shell with good triangles lying over that scan's brain.
 #include "core/binary_mask.h"
 #include "core/mesh_topology.h"
+#include "core/surface_check.h"
+#include "core/tet_mesher.h"
+#include "core/tet_quality.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
 
@@ -42,6 +45,19 @@ TEST(DemoTemplate, IsOneClosedManifoldGenusZeroShellOfAFewThousandGoodTriangles)
   std::sort(angles.begin(), angles.end());
   EXPECT_GT(angles.front(), 5.0) << "no sliver triangles";
   EXPECT_GT(angles[angles.size() / 100], 15.0) << "99% of triangles have all angles above 15 degrees";
+}
+
+TEST(DemoTemplate, TetGenMeshesItKeepingTheSurface) {
+  const pf::Mesh surface = pf::read_mesh(demo_dir + "brain_template.obj");
+  ASSERT_NO_THROW(pf::check_surface_for_meshing(surface.vertices, surface.triangles));
+  const pf::Mesh tets = pf::tetrahedralize_surface(surface.vertices, surface.triangles);
+  EXPECT_TRUE(tets.vertices.topRows(surface.vertices.rows()) == surface.vertices);
+  EXPECT_TRUE(tets.triangles == surface.triangles);
+  const pf::TetQuality quality = pf::tet_quality(tets.vertices, tets.tets);
+  EXPECT_EQ(quality.inverted, 0);
+  EXPECT_GT(quality.min_dihedral_degrees, 8.0) << "no slivers: the surface is remeshed";
+  EXPECT_NEAR(quality.total_volume, pf::enclosed_volume(surface.vertices, surface.triangles),
+              1e-9 * quality.total_volume);
 }
 
 TEST(DemoTemplate, LiesOverTheSubjectsBrainInTheDemoScan) {

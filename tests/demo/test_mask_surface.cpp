@@ -45,7 +45,7 @@ TEST(MaskSurface, BallBecomesClosedOutwardShellAtTheRightPlaceAndSize) {
   ASSERT_TRUE(topology.closed_manifold()) << topology.describe();
   EXPECT_EQ(topology.components, 1);
   EXPECT_EQ(topology.euler_characteristic, 2);
-  EXPECT_NEAR(mesh.vertices.rows(), 1500, 150);
+  EXPECT_NEAR(mesh.vertices.rows(), 1500, 300) << "about the requested vertex count";
 
   // Outward-facing, enclosing the ball's volume (within 5%), and centred where the ball is.
   const double volume = pf::enclosed_volume(mesh.vertices, mesh.triangles);
