@@ -6,3 +6,4 @@ target_link_libraries(pf_io_common PRIVATE pf_warnings)
 add_subdirectory(volume)   # ITK/GDCM: NIfTI and DICOM
 add_subdirectory(mesh)     # VTK's IO modules and our own parsers
 add_subdirectory(markers)  # Slicer markups, .fcsv, CSV
+add_subdirectory(fit_case) # fit cases and their reports

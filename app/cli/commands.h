@@ -13,4 +13,12 @@ void add_surface_command(CLI::App& app);
 // `mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q]`: tetrahedralize a closed surface.
 void add_mesh_command(CLI::App& app);
 
+// `simulate TEMPLATE (--fp S | --fp-field F) (--attachments CSV | --pin-rigid) -o DIR`: the
+// equilibrium shape under a given plastic strain.
+void add_simulate_command(CLI::App& app);
+
+// `fit CASE -o OUTDIR`: fit an attached template to a case's markers; result meshes, report.json
+// and fit.log in OUTDIR. Exit code 2 when cancelled (Ctrl-C) or diverged, result written.
+void add_fit_command(CLI::App& app);
+
 }  // namespace pf::cli

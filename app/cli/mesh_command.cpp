@@ -1,14 +1,12 @@
 // `mesh SURFACE -o OUT.vtu`: the tetrahedral mesh of a closed template surface (TetGen).
 #include "app/cli/commands.h"
-#include "core/mesh_topology.h"
-#include "core/surface_check.h"
+#include "app/cli/template_loading.h"
 #include "core/tet_mesher.h"
 #include "core/tet_quality.h"
 #include "io/mesh/mesh_io.h"
 
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 namespace pf::cli {
@@ -22,24 +20,8 @@ struct MeshArgs {
 };
 
 void run_mesh(const MeshArgs& args) {
-  Mesh surface = read_mesh(args.input);
-  Mesh mesh;
-  try {
-    // Surfaces exported with inward normals are common and harmless to fix: the boundary faces
-    // of the tet mesh must face outwards, so flip them and say so.
-    if (surface.triangles.rows() > 0 &&
-        analyze_surface(surface.vertices, surface.triangles).closed_manifold() &&
-        enclosed_volume(surface.vertices, surface.triangles) < 0.0) {
-      surface.triangles = flipped_orientation(surface.triangles);
-      if (surface.has_uvs()) surface.uv_triangles = flipped_orientation(surface.uv_triangles);
-      std::cout << args.input << ": triangles faced inwards; flipped them\n";
-    }
-    mesh = tetrahedralize_surface(surface.vertices, surface.triangles, args.options);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(args.input + ": " + e.what());
-  }
-  mesh.uvs = surface.uvs;
-  mesh.uv_triangles = surface.uv_triangles;
+  const Mesh surface = read_mesh(args.input);
+  const Mesh mesh = tetrahedralize_surface_file(surface, args.input, args.options, std::cout);
   write_mesh(args.output, mesh);
   const TetQuality quality = tet_quality(mesh.vertices, mesh.tets);
   std::cout << args.output << ": " << mesh.vertices.rows() << " vertices ("

@@ -1,0 +1,198 @@
+// `fit CASE -o OUTDIR`: fit an attached template to a case's markers (paper §3.3–3.4) and write
+// the result, its report and a per-iteration log. Ctrl-C stops at the next safe point and
+// writes the best result so far; so does a diverging fit. Exit code 0: finished; 1: bad input;
+// 2: cancelled or diverged (result written).
+#include "app/cli/commands.h"
+#include "app/cli/fit_outputs.h"
+#include "app/cli/marker_embedding.h"
+#include "app/cli/plastic_strain_input.h"
+#include "app/cli/sigint_cancel.h"
+#include "app/cli/template_loading.h"
+#include "core/embedded_surface.h"
+#include "core/plastic_fit.h"
+#include "io/file_error.h"
+#include "io/fit_case/fit_case.h"
+#include "io/fit_case/fit_report.h"
+#include "io/mesh/mesh_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace pf::cli {
+
+namespace {
+
+// A high-resolution surface this far outside the template (relative to its size) is not the
+// template's: another coordinate system or another organ.
+constexpr double kHighResolutionOutsideLimit = 0.05;
+
+struct FitArgs {
+  std::string case_path;
+  std::string output_dir;
+  TetMeshOptions mesh_options;
+};
+
+// One line per iteration on stderr and one JSON line in fit.log, flushed as it happens so a
+// user can follow (tail -f) a long fit and a killed one leaves its log.
+class IterationLog {
+ public:
+  explicit IterationLog(std::string path) : path_(std::move(path)), file_(path_, std::ios::trunc) {
+    if (!file_) throw FileError(path_, "cannot write the fit log");
+  }
+
+  void record(const FitIteration& it) {
+    const MarkerErrors& e = it.errors;
+    std::cerr << "fit: " << it.stage << " iteration " << it.iteration << ": objective "
+              << it.objective << ", eta " << it.eta;
+    if (!e.icp.empty()) {
+      std::cerr << ", ICP mean " << e.mean(e.icp) << " max " << e.max(e.icp) << " mm";
+    } else if (!e.landmarks.empty()) {
+      std::cerr << ", landmarks mean " << e.mean(e.landmarks) << " max " << e.max(e.landmarks)
+                << " mm";
+    }
+    if (it.clamped_tets > 0) std::cerr << ", Fp clamped in " << it.clamped_tets << " tets";
+    std::cerr << '\n';
+
+    nlohmann::ordered_json line = {{"stage", it.stage},
+                                   {"iteration", it.iteration},
+                                   {"objective", it.objective},
+                                   {"eta", it.eta},
+                                   {"line_search_evaluations", it.line_search_evaluations},
+                                   {"clamped_tets", it.clamped_tets},
+                                   {"seconds", it.seconds}};
+    const auto summary = [&](const char* name, const std::vector<double>& errors) {
+      if (errors.empty()) return;
+      line[std::string(name) + "_mean_mm"] = e.mean(errors);
+      line[std::string(name) + "_max_mm"] = e.max(errors);
+    };
+    summary("icp", e.icp);
+    summary("landmarks", e.landmarks);
+    summary("attachments", e.attachments);
+    file_ << line.dump() << '\n' << std::flush;
+    // A full disk must not throw away an hour of fitting: say so once and go on.
+    if (!file_ && !warned_) {
+      std::cerr << path_ << ": warning: cannot append to the fit log; the fit goes on\n";
+      warned_ = true;
+    }
+  }
+
+ private:
+  std::string path_;
+  std::ofstream file_;
+  bool warned_ = false;
+};
+
+EmbeddedSurface embed_high_resolution_surface(const std::string& path, const Mesh& tet_mesh) {
+  const Mesh surface = read_mesh(path);
+  EmbeddedSurface embedded;
+  try {
+    embedded = embed_surface(surface, tet_mesh);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path, e.what());
+  }
+  const double size = bounding_box_diagonal(tet_mesh.vertices);
+  if (embedded.max_snap_distance > kHighResolutionOutsideLimit * size) {
+    throw FileError(path, "vertices up to " + std::to_string(embedded.max_snap_distance) +
+                              " mm outside the template: not a surface of this template "
+                              "(another coordinate system?)");
+  }
+  if (embedded.max_snap_distance > kMarkerOutsideTolerance * size) {
+    std::cerr << path << ": note: vertices up to " << embedded.max_snap_distance
+              << " mm outside the template were snapped to its surface\n";
+  }
+  return embedded;
+}
+
+void run_fit(const FitArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  const FitCase fit_case = read_fit_case(args.case_path);
+  const FitOutputFiles files = prepare_fit_output_dir(args.output_dir);
+  Mesh tet_mesh = load_template_tet_mesh(fit_case.template_path, args.mesh_options, std::cerr);
+  Eigen::VectorXd initial_s;
+  if (!fit_case.resume_from.empty()) {
+    initial_s = read_plastic_strain_field(fit_case.resume_from, tet_mesh.tets,
+                                          fit_case.template_path);
+  }
+  std::optional<EmbeddedSurface> high_resolution;
+  if (!fit_case.high_resolution_surface.empty()) {
+    high_resolution = embed_high_resolution_surface(fit_case.high_resolution_surface, tet_mesh);
+  }
+  const FitInput input = fit_input(fit_case, std::move(tet_mesh), std::move(initial_s));
+  std::cerr << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
+            << " landmarks, " << input.icp_targets.size() << " ICP markers, "
+            << input.attachments.size() << " attachments (Ctrl-C stops and writes the best "
+            << "result so far)\n";
+
+  IterationLog log(files.log);
+  FitResult result;
+  {
+    const SigintCancel cancel;
+    try {
+      result = fit_attached(
+          input, fit_case.settings, [&](const FitProgress& p) { log.record(p.iteration); },
+          cancel.flag());
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(fit_case.path + ": " + e.what());
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  CarriedSurface carried;
+  if (high_resolution) {
+    carried = {fit_case.high_resolution_surface, static_cast<long>(high_resolution->points.size()),
+               high_resolution->max_snap_distance};
+  }
+  const FitRun run{fit_case, input, result, seconds, high_resolution ? &carried : nullptr};
+  write_fit_outputs(files, run, high_resolution ? &*high_resolution : nullptr);
+
+  const MarkerErrors& after = result.after;
+  std::cout << files.surface << ": " << result.log.size() << " iterations in " << seconds
+            << " s (" << result.stop_reason << ")";
+  if (!after.icp.empty()) {
+    std::cout << ", ICP error mean " << after.mean(after.icp) << " mm, max "
+              << after.max(after.icp) << " mm";
+  }
+  if (!after.landmarks.empty()) {
+    std::cout << ", landmark error mean " << after.mean(after.landmarks) << " mm, max "
+              << after.max(after.landmarks) << " mm";
+  }
+  std::cout << "; report in " << files.report << '\n';
+  if (result.cancelled || result.diverged) {
+    std::cerr << "plasticfit-cli: fit: "
+              << (result.cancelled ? "cancelled" : "the fit diverged (" + result.stop_reason + ")")
+              << "; wrote the best result so far to " << args.output_dir << '\n';
+    throw CLI::RuntimeError(2);
+  }
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "fit", "Fit an attached template to a case's landmarks, ICP markers and attachments");
+  cmd->add_option("case", args->case_path,
+                  "Case folder (template.obj|.stl|.ply|.vtu, landmarks.csv, icp.csv, "
+                  "attachments.csv, plasticfit.json) or JSON case file")
+      ->required();
+  cmd->add_option("-o,--output", args->output_dir,
+                  "Folder for result.obj, result.vtu, report.json, fit.log (created if needed)")
+      ->required();
+  cmd->add_option("--max-volume", args->mesh_options.max_volume,
+                  "Surface template: largest tet volume in mm^3 (0: no bound)")
+      ->capture_default_str();
+  cmd->add_option("--min-ratio", args->mesh_options.min_ratio,
+                  "Surface template: radius-edge ratio bound of the quality refinement (0: none)")
+      ->capture_default_str();
+  cmd->callback([args] { run_fit(*args); });
+}
+
+}  // namespace pf::cli

@@ -1,0 +1,62 @@
+#include "app/cli/fit_outputs.h"
+
+#include "app/cli/template_loading.h"
+#include "core/principal_stretches.h"
+#include "io/atomic_file.h"
+#include "io/file_error.h"
+#include "io/mesh/mesh_io.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace pf::cli {
+
+namespace fs = std::filesystem;
+
+FitOutputFiles prepare_fit_output_dir(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw FileError(dir, "cannot create the output folder" +
+                             (error ? ": " + error.message() : std::string()));
+  }
+  const fs::path base(dir);
+  const FitOutputFiles files{(base / "result.obj").string(), (base / "result.vtu").string(),
+                             (base / "report.json").string(), (base / "fit.log").string(),
+                             (base / "result_highres.obj").string()};
+  for (const std::string& path :
+       {files.surface, files.tet_mesh, files.report, files.log, files.high_resolution}) {
+    require_replaceable(path);
+  }
+  return files;
+}
+
+Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result) {
+  const Eigen::Index n = template_tets.vertices.rows();
+  const Eigen::Index tets = template_tets.tets.rows();
+  Mesh mesh;
+  mesh.vertices = Eigen::Map<const Vertices>(result.x.data(), n, 3);
+  mesh.tets = template_tets.tets;
+  mesh.triangles = template_tets.triangles;
+  mesh.cell_data["s"] =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(result.s.data(),
+                                                                                  tets, 6);
+  const PrincipalStretches stretches = principal_stretches(result.s);
+  mesh.cell_data["principal_stretches"] = stretches;
+  mesh.cell_data["stretch_ratio"] = stretch_ratios(stretches);
+  return mesh;
+}
+
+void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
+                       const EmbeddedSurface* high_resolution) {
+  const Mesh tets = result_tet_mesh(run.input.tet_mesh, run.result);
+  write_mesh(files.surface, template_surface(run.input.tet_mesh, tets.vertices));
+  write_mesh(files.tet_mesh, tets);
+  if (high_resolution) {
+    write_mesh(files.high_resolution,
+               deformed_surface(*high_resolution, tets.tets, tets.vertices));
+  }
+  write_fit_report(files.report, run);
+}
+
+}  // namespace pf::cli

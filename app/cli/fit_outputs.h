@@ -1,0 +1,31 @@
+#pragma once
+// What `fit` writes to its output folder: result.obj (the template surface, same vertex order
+// and faces), result.vtu (tets with the cell arrays s, principal_stretches, stretch_ratio),
+// report.json, result_highres.obj (the carried high-resolution surface) and fit.log (one JSON
+// line per iteration, appended as the fit runs).
+#include "core/embedded_surface.h"
+#include "core/plastic_fit.h"
+#include "io/fit_case/fit_report.h"
+
+#include <string>
+
+namespace pf::cli {
+
+struct FitOutputFiles {
+  std::string surface, tet_mesh, report, log, high_resolution;
+};
+
+// Creates `dir` if needed and checks that every file can be replaced, before the long fit.
+// Throws pf::FileError naming the folder or the file.
+FitOutputFiles prepare_fit_output_dir(const std::string& dir);
+
+// The deformed tets with per-tet s (6 components), principal_stretches (eigenvalues of Fp,
+// descending) and stretch_ratio (largest over smallest).
+Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result);
+
+// Writes result.obj, result.vtu, report.json and, with `high_resolution`, result_highres.obj,
+// each atomically.
+void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
+                       const EmbeddedSurface* high_resolution);
+
+}  // namespace pf::cli

@@ -1,0 +1,13 @@
+# The fit job: case loading, the carried high-resolution surface, and `plasticfit-cli fit` run
+# end to end on a tiny attached case.
+pf_add_gtest(test_fit_job
+  SOURCES test_fit_case.cpp test_embedded_surface.cpp
+  LIBS pf_io_case pf_io_markers pf_core
+  LABELS fit_job)
+
+pf_add_gtest(test_fit_command
+  SOURCES test_fit_command.cpp
+  LIBS pf_io_mesh pf_io_markers nlohmann_json::nlohmann_json
+  LABELS fit_job cli)
+target_compile_definitions(test_fit_command PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
+add_dependencies(test_fit_command plasticfit-cli)
