@@ -1,0 +1,262 @@
+#include "core/woodbury_solver.h"
+
+#include "core/plastic_laplacian.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/LU>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// OpenBLAS (through CHOLMOD's BLAS) runs the one large dense product, W^T W, threaded and with
+// the machine's widest vector units; Eigen's own kernels here would be single-threaded SSE2.
+extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
+                       const double* alpha, const double* a, const int* lda, const double* beta,
+                       double* c, const int* ldc);
+
+namespace pf {
+
+namespace {
+
+using Components = Eigen::Matrix<double, Eigen::Dynamic, 6>;  // column k = component k of s
+using TetMajor = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>;
+
+Components components_of(const Eigen::VectorXd& s, Eigen::Index m) {
+  return Eigen::Map<const TetMajor>(s.data(), m, 6);
+}
+
+Eigen::VectorXd tet_major(const Components& c) {
+  Eigen::VectorXd s(c.size());
+  Eigen::Map<TetMajor>(s.data(), c.rows(), 6) = c;
+  return s;
+}
+
+// C += A^T A on the upper triangle.
+void add_gram_upper(const Eigen::MatrixXd& a, Eigen::MatrixXd& c) {
+  const int n = static_cast<int>(a.cols()), k = static_cast<int>(a.rows());
+  const int lda = static_cast<int>(a.outerStride()), ldc = static_cast<int>(c.outerStride());
+  const double one = 1.0;
+  dsyrk_("U", "T", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
+// Whether the graph of the off-diagonal entries connects all rows (else L has more than 6
+// nullspace vectors and the grounded Laplacian is singular).
+bool is_connected(const Eigen::SparseMatrix<double>& a) {
+  std::vector<char> seen(a.rows(), 0);
+  std::vector<Eigen::Index> stack{0};
+  seen[0] = 1;
+  Eigen::Index reached = 1;
+  while (!stack.empty()) {
+    const Eigen::Index col = stack.back();
+    stack.pop_back();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, col); it; ++it) {
+      if (it.value() != 0.0 && !seen[it.row()]) {
+        seen[it.row()] = 1;
+        ++reached;
+        stack.push_back(it.row());
+      }
+    }
+  }
+  return reached == a.rows();
+}
+
+}  // namespace
+
+struct WoodburySolver::Impl {
+  Eigen::Index m = 0;
+  std::array<double, 6> weight{};
+  Eigen::SparseMatrix<double> laplacian;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> grounded;
+
+  Eigen::MatrixXd z;
+  Eigen::MatrixXd z_psi;  // Z Psi (k x 6)
+  Eigen::PartialPivLU<Eigen::MatrixXd> capacitance;
+  bool prepared = false;
+
+  // Lsc^+ applied to every column of g in place: the minimum-norm solution of Lsc x = g - mean.
+  // Grounding tet 0 gives a solution with x_0 = 0 that also satisfies row 0 (columns of Lsc sum
+  // to zero); the second mean removal makes it the one orthogonal to the constants.
+  void apply_scalar_pseudo_inverse(Eigen::MatrixXd& g) const {
+    g.rowwise() -= g.colwise().mean();
+    g.bottomRows(m - 1) = grounded.solve(g.bottomRows(m - 1));
+    if (grounded.info() != Eigen::Success)
+      throw std::runtime_error("solve with the grounded tet Laplacian failed");
+    g.row(0).setZero();
+    g.rowwise() -= g.colwise().mean();
+  }
+
+  // Component k of Z as an m x k matrix (the right-hand sides of the Laplacian solve).
+  Eigen::MatrixXd component_transposed(int component) const {
+    Eigen::MatrixXd out(m, z.rows());
+    for (Eigen::Index t = 0; t < m; ++t) out.row(t) = z.col(6 * t + component).transpose();
+    return out;
+  }
+
+  // B^-1 g = (L^2)^+ g - P_N g: (Lsc^+)^2 per component over the weight squared, minus the
+  // component means (B acts as -I on the nullspace).
+  Eigen::VectorXd base_inverse(const Eigen::VectorXd& g) const {
+    const Components c = components_of(g, m);
+    Eigen::MatrixXd x = c;
+    apply_scalar_pseudo_inverse(x);
+    apply_scalar_pseudo_inverse(x);
+    for (int j = 0; j < 6; ++j) x.col(j) /= weight[j] * weight[j];
+    x.rowwise() -= c.colwise().mean();
+    return tet_major(x);
+  }
+
+  Eigen::VectorXd woodbury(const Eigen::VectorXd& h) const;
+};
+
+WoodburySolver::WoodburySolver(const Eigen::SparseMatrix<double>& scalar_laplacian)
+    : impl_(std::make_unique<Impl>()) {
+  const Eigen::Index m = scalar_laplacian.rows();
+  if (scalar_laplacian.cols() != m)
+    throw std::invalid_argument("scalar tet Laplacian is not square");
+  if (m < 2) throw std::invalid_argument("the plastic-strain fit needs at least 2 tets");
+  if (!is_connected(scalar_laplacian)) {
+    throw std::invalid_argument("the tet mesh is not face-connected (" + std::to_string(m) +
+                                " tets): the plastic-strain Laplacian has more than 6 "
+                                "constant fields in its nullspace");
+  }
+  impl_->m = m;
+  impl_->weight = plastic_laplacian_weights();
+  impl_->laplacian = scalar_laplacian;
+  const Eigen::SparseMatrix<double> grounded =
+      scalar_laplacian.bottomRightCorner(m - 1, m - 1);
+  impl_->grounded.compute(grounded);
+  if (impl_->grounded.info() != Eigen::Success) {
+    throw std::invalid_argument("the tet Laplacian grounded at tet 0 is not positive definite");
+  }
+}
+
+WoodburySolver::~WoodburySolver() = default;
+WoodburySolver::WoodburySolver(WoodburySolver&&) noexcept = default;
+WoodburySolver& WoodburySolver::operator=(WoodburySolver&&) noexcept = default;
+
+Eigen::Index WoodburySolver::tet_count() const { return impl_->m; }
+
+const Eigen::MatrixXd& WoodburySolver::marker_rows() const { return impl_->z; }
+
+void WoodburySolver::prepare(Eigen::MatrixXd marker_rows) {
+  Impl& d = *impl_;
+  if (marker_rows.cols() != 6 * d.m) {
+    throw std::invalid_argument("marker rows have " + std::to_string(marker_rows.cols()) +
+                                " columns, expected 6 x " + std::to_string(d.m) + " tets");
+  }
+  if (!marker_rows.allFinite()) throw std::invalid_argument("marker rows are not finite");
+  d.prepared = false;
+  d.z = std::move(marker_rows);
+  const Eigen::Index k = d.z.rows();
+
+  // M = [[I + W^T W - (Z Psi)(Z Psi)^T, -Z Psi], [-(Z Psi)^T, 0]] with W = L^+ Z^T: one
+  // component at a time, so only one m x k block of W is ever held.
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(k, k);
+  d.z_psi.resize(k, 6);
+  const double inv_sqrt_m = 1.0 / std::sqrt(static_cast<double>(d.m));
+  for (int c = 0; c < 6; ++c) {
+    Eigen::MatrixXd w = d.component_transposed(c);
+    d.z_psi.col(c) = w.colwise().sum().transpose() * inv_sqrt_m;
+    d.apply_scalar_pseudo_inverse(w);
+    w /= d.weight[c];
+    add_gram_upper(w, gram);
+  }
+  Eigen::MatrixXd capacitance = Eigen::MatrixXd::Zero(k + 6, k + 6);
+  capacitance.topLeftCorner(k, k) = gram.selfadjointView<Eigen::Upper>();
+  capacitance.topLeftCorner(k, k).diagonal().array() += 1.0;
+  capacitance.topLeftCorner(k, k) -= d.z_psi * d.z_psi.transpose();
+  capacitance.topRightCorner(k, 6) = -d.z_psi;
+  capacitance.bottomLeftCorner(6, k) = -d.z_psi.transpose();
+  // Symmetric indefinite (zero block for the psi rows): LU, not Cholesky.
+  d.capacitance.compute(capacitance);
+  d.prepared = true;
+}
+
+Eigen::VectorXd WoodburySolver::Impl::woodbury(const Eigen::VectorXd& h) const {
+  const Eigen::Index k = z.rows();
+  const double inv_sqrt_m = 1.0 / std::sqrt(static_cast<double>(m));
+  const auto psi_t = [&](const Eigen::VectorXd& s) -> Eigen::Matrix<double, 6, 1> {
+    return components_of(s, m).colwise().sum().transpose() * inv_sqrt_m;
+  };
+  // y = B^-1 h - B^-1 Zhat^T M^-1 Zhat B^-1 h, with B^-1 Psi = -Psi.
+  const Eigen::VectorXd b = base_inverse(h);
+  Eigen::VectorXd u(k + 6);
+  u.head(k).noalias() = z * b;
+  u.tail<6>() = psi_t(b);
+  const Eigen::VectorXd v = capacitance.solve(u);
+  Eigen::VectorXd zt_v(6 * m);
+  zt_v.noalias() = z.transpose() * v.head(k);
+  Eigen::VectorXd y = b - base_inverse(zt_v);
+  Components psi_v = Components::Constant(m, 6, inv_sqrt_m);
+  for (int j = 0; j < 6; ++j) psi_v.col(j) *= v(k + j);
+  y += tet_major(psi_v);
+  return y;
+}
+
+WoodburySolution WoodburySolver::solve(const Eigen::VectorXd& h,
+                                       const WoodburyOptions& options) const {
+  const Impl& d = *impl_;
+  if (!d.prepared) throw std::logic_error("WoodburySolver::solve called before prepare");
+  if (h.size() != 6 * d.m) {
+    throw std::invalid_argument("right-hand side has " + std::to_string(h.size()) +
+                                " entries, expected " + std::to_string(6 * d.m));
+  }
+  const double h_norm = h.norm();
+  WoodburySolution out;
+  if (h_norm == 0.0) {
+    out.y = Eigen::VectorXd::Zero(h.size());
+    return out;
+  }
+  out.y = d.woodbury(h);
+  Eigen::VectorXd residual = h - apply_hessian(out.y);
+  out.relative_residual = residual.norm() / h_norm;
+  while (out.relative_residual > options.target_relative_residual &&
+         out.refinement_steps < options.max_refinement_steps) {
+    Eigen::VectorXd y = out.y + d.woodbury(residual);
+    Eigen::VectorXd r = h - apply_hessian(y);
+    const double relative = r.norm() / h_norm;
+    if (!(relative < out.relative_residual)) break;  // at the round-off floor
+    const bool stagnating = relative > 0.5 * out.relative_residual;
+    out.y = std::move(y);
+    residual = std::move(r);
+    out.relative_residual = relative;
+    ++out.refinement_steps;
+    if (stagnating) break;  // near the floor of |h - H y| itself: more steps buy nothing
+  }
+  return out;
+}
+
+Eigen::VectorXd WoodburySolver::apply_laplacian(const Eigen::VectorXd& s) const {
+  const Impl& d = *impl_;
+  // Tet-major s is an m x 6 row-major matrix: no reordering needed.
+  Eigen::VectorXd ls(s.size());
+  Eigen::Map<TetMajor> out(ls.data(), d.m, 6);
+  out.noalias() = d.laplacian * Eigen::Map<const TetMajor>(s.data(), d.m, 6);
+  out.array().rowwise() *= Eigen::Map<const Eigen::Array<double, 1, 6>>(d.weight.data());
+  return ls;
+}
+
+Eigen::VectorXd WoodburySolver::apply_hessian(const Eigen::VectorXd& y) const {
+  const Impl& d = *impl_;
+  Eigen::VectorXd hy = apply_laplacian(apply_laplacian(y));
+  if (d.z.rows() > 0) {
+    const Eigen::VectorXd zy = d.z * y;
+    hy.noalias() += d.z.transpose() * zy;
+  }
+  return hy;
+}
+
+Eigen::VectorXd WoodburySolver::apply_base(const Eigen::VectorXd& s) const {
+  const Impl& d = *impl_;
+  Components bs = components_of(apply_laplacian(apply_laplacian(s)), d.m);
+  bs.rowwise() -= components_of(s, d.m).colwise().mean();
+  return tet_major(bs);
+}
+
+Eigen::VectorXd WoodburySolver::apply_base_inverse(const Eigen::VectorXd& g) const {
+  return impl_->base_inverse(g);
+}
+
+}  // namespace pf

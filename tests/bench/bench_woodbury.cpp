@@ -1,0 +1,132 @@
+// Benchmark (not a test): one Gauss-Newton linear solve H y = h, H = L^2 + Z^T Z, by the
+// Woodbury solver (capacitance matrix + refinement) against matrix-free conjugate gradients,
+// as in the paper's Table 1. Usage:
+//   bench_woodbury [cells_per_axis=18] [runs=3] [full_cg_rows=600] [cg_cap=5000]
+// A box of cells_per_axis^3 cells x 6 tets (18 -> 34992 tets, 6m = 209952). CG's time is its
+// median time per iteration times its iterations to a relative residual of 1e-6; CG runs to
+// the end once, for full_cg_rows marker rows (its iteration count is used for every row count).
+#include "core/box_tet_mesh.h"
+#include "core/conjugate_gradient.h"
+#include "core/plastic_laplacian.h"
+#include "core/woodbury_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace {
+
+// Wall time, and process CPU time (all threads) in *cpu: on a machine shared with other jobs
+// the wall time overstates what the work costs on idle cores.
+double seconds_of(const std::function<void()>& work, double* cpu = nullptr) {
+  const std::clock_t cpu_start = std::clock();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  if (cpu) *cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd a(rows, cols);
+  for (Eigen::Index j = 0; j < cols; ++j)
+    for (Eigen::Index i = 0; i < rows; ++i) a(i, j) = normal(rng);
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int cells = argc > 1 ? std::atoi(argv[1]) : 18;
+  const int runs = argc > 2 ? std::atoi(argv[2]) : 3;
+  const int full_cg_rows = argc > 3 ? std::atoi(argv[3]) : 600;
+  const int cg_cap = argc > 4 ? std::atoi(argv[4]) : 5000;
+  const int row_counts[] = {300, 600, 1300};
+
+  const pf::Mesh mesh = pf::box_tet_mesh({cells, cells, cells}, {0, 0, 0}, {100, 100, 100});
+  const Eigen::Index m = mesh.tets.rows();
+  const Eigen::SparseMatrix<double> scalar = pf::tet_adjacency_laplacian(mesh.tets);
+  std::printf("mesh: %ld tets, 6m = %ld\n", static_cast<long>(m), static_cast<long>(6 * m));
+
+  std::vector<double> factor_times, factor_cpu(runs);
+  for (int r = 0; r < runs; ++r)
+    factor_times.push_back(seconds_of([&] { pf::WoodburySolver probe(scalar); }, &factor_cpu[r]));
+  std::printf("once per run: grounded Laplacian factorization (CHOLMOD) %.3f s wall, %.3f s CPU "
+              "(median of %d)\n", median(factor_times), median(factor_cpu), runs);
+
+  pf::WoodburySolver solver(scalar);
+  const Eigen::VectorXd h = gaussian(6 * m, 1, 1);
+  int cg_iterations = -1;
+  struct Row {
+    int rows;
+    double prepare, solve, total, cpu, residual, cg_iteration, cg_iteration_cpu, cg_total;
+    int refinements;
+  };
+  std::vector<Row> table;
+  for (const int rows : row_counts) {
+    // sqrt(c) A_k J with c = 1e3 per marker and unit-size sensitivities, as in the tests.
+    const Eigen::MatrixXd z =
+        std::sqrt(1e3) * gaussian(rows, 6 * m, 100 + rows) / std::sqrt(static_cast<double>(m));
+    std::vector<double> prepare_times, solve_times, cpu_times;
+    pf::WoodburySolution solution;
+    for (int r = 0; r < runs; ++r) {
+      Eigen::MatrixXd copy = z;  // prepare() takes Z by value; the copy is not timed
+      double prepare_cpu = 0.0, solve_cpu = 0.0;
+      prepare_times.push_back(seconds_of([&] { solver.prepare(std::move(copy)); }, &prepare_cpu));
+      solve_times.push_back(seconds_of([&] { solution = solver.solve(h); }, &solve_cpu));
+      cpu_times.push_back(prepare_cpu + solve_cpu);
+    }
+    const auto apply = [&](const Eigen::VectorXd& v) { return solver.apply_hessian(v); };
+    std::vector<double> per_iteration, per_iteration_cpu;
+    for (int r = 0; r < runs; ++r) {
+      pf::ConjugateGradientResult probe;
+      double cpu = 0.0;
+      seconds_of([&] { probe = pf::conjugate_gradient(apply, h, 0.0, 10); }, &cpu);
+      per_iteration.push_back(probe.seconds / probe.iterations);
+      per_iteration_cpu.push_back(cpu / probe.iterations);
+    }
+    if (rows == full_cg_rows) {
+      const pf::ConjugateGradientResult cg = pf::conjugate_gradient(apply, h, 1e-6, cg_cap);
+      cg_iterations = cg.iterations;
+      std::printf("CG with %d rows: %d iterations to relative residual %.2g%s (%.1f s); "
+                  "|y_cg - y_woodbury| / |y| = %.2g\n",
+                  rows, cg.iterations, cg.relative_residual, cg.converged ? "" : " (cap reached)",
+                  cg.seconds, (cg.y - solution.y).norm() / solution.y.norm());
+    }
+    const double prepare = median(prepare_times), solve = median(solve_times);
+    table.push_back({rows, prepare, solve, prepare + solve, median(cpu_times),
+                     solution.relative_residual, median(per_iteration), median(per_iteration_cpu),
+                     0.0, solution.refinement_steps});
+    std::printf("rows %d: prepare %.3f s, solve %.3f s (wall), %.3f s CPU, residual %.2g after "
+                "%d refinements\n", rows, prepare, solve, median(cpu_times),
+                solution.relative_residual, solution.refinement_steps);
+    std::fflush(stdout);
+  }
+
+  std::printf("\n6m = %ld, medians of %d runs; CG time = s/iteration x %d iterations%s\n",
+              static_cast<long>(6 * m), runs, cg_iterations,
+              cg_iterations >= cg_cap ? " (cap: a lower bound)" : "");
+  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s %9s\n", "rows", "prepare s",
+              "solve s", "wall s", "CPU s", "residual", "CG s/it", "CG CPU/it", "CG s",
+              "speed-up");
+  if (cg_iterations < 0) std::printf("(no full CG run: CG s and speed-up need full_cg_rows)\n");
+  for (Row& row : table) {
+    row.cg_total = row.cg_iteration * std::max(cg_iterations, 0);
+    std::printf("%6d %10.3f %10.3f %10.3f %10.3f %10.2g %10.4f %10.4f %10.1f %8.0fx\n", row.rows,
+                row.prepare, row.solve, row.total, row.cpu, row.residual, row.cg_iteration,
+                row.cg_iteration_cpu, row.cg_total, row.cg_total / row.total);
+  }
+  return 0;
+}
