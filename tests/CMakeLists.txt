@@ -17,6 +17,8 @@ function(pf_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(support)
+
 foreach(dir core demo io_volume io_mesh io_markers fem meshing fit fit_job gauss_newton cli cli_simulate gui packaging)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

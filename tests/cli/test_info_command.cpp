@@ -1,51 +1,20 @@
 // `plasticfit-cli info`: the JSON a user gets for real scans, and its errors.
 // Expected positions: see tests/io_volume (derived from the raw NIfTI headers and the DICOM tags).
+#include "tests/support/cli_run.h"
+#include "tests/support/test_files.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliRun run_cli(const std::vector<std::string>& args) {
-  const fs::path err_file = fs::path(PLASTICFIT_TEST_OUTPUT) / "cli_stderr.txt";
-  std::string command = quoted(PLASTICFIT_CLI);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  command += " 2>" + quoted(err_file.string());
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t count = 0;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, count);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
-}
+using pf::test::CliRun;
+using pf::test::run_cli;
 
 std::string data(const std::string& relative) {
   return std::string(PLASTICFIT_SHARED_DATA) + "/" + relative;
@@ -120,9 +89,7 @@ TEST(InfoCommand, SingleDicomFile) {
 }
 
 fs::path mixed_folder() {
-  const fs::path folder = fs::path(PLASTICFIT_TEST_OUTPUT) / "cli" / "mixed_series";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
+  const fs::path folder = pf::test::fresh_folder("mixed_series");
   for (const char* name : {"brain_002.dcm", "brain_003.dcm", "brain_004.dcm"})
     fs::copy_file(data("dicom/brain-series/") + name, folder / name);
   fs::copy_file(data("dicom/single/CT_small.dcm"), folder / "ct.dcm");

@@ -2,18 +2,19 @@
 // the analytic equilibrium of a uniform plastic strain, errors checked for one clear line.
 #include "core/box_tet_mesh.h"
 #include "io/mesh/mesh_io.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/obj_text.h"
+#include "tests/support/test_files.h"
+#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,96 +22,30 @@ namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::absent_path;
+using test::CliRun;
+using test::run_cli;
+using test::test_folder;
+using test::write_obj_text;
 
-const fs::path kOutput = fs::path(PLASTICFIT_TEST_OUTPUT) / "cli_simulate";
 const Eigen::Vector3d kLower(0.0, 0.0, 0.0), kUpper(20.0, 10.0, 10.0);
 const Eigen::Vector3d kCentre = 0.5 * (kLower + kUpper);
 const double kSize = (kUpper - kLower).norm();
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Each test in its own folder: ctest may run them in parallel.
-fs::path test_folder() {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = kOutput / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string quoted(const fs::path& path) { return "\"" + path.string() + "\""; }
-
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& arguments) {
-  const fs::path out = test_folder() / "stdout.txt", err = test_folder() / "stderr.txt";
-  const std::string command = std::string("\"") + PLASTICFIT_CLI + "\" " + arguments + " >" +
-                              quoted(out) + " 2>" + quoted(err);
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_all(out), read_all(err)};
-}
-
-// A fresh, empty output folder per test, so that "no result files" means this run wrote none.
-fs::path output_dir(const std::string& name) {
-  const fs::path dir = test_folder() / name;
-  fs::remove_all(dir);
-  return dir;
-}
 
 bool has_result_files(const fs::path& dir) {
   return fs::exists(dir / "result.vtu") || fs::exists(dir / "result.obj") ||
          fs::exists(dir / "report.json");
 }
 
-// The box's boundary with only the vertices it uses (a template surface has no interior points).
-Mesh box_surface() {
-  const Mesh box = box_tet_mesh(Eigen::Vector3i(8, 4, 4), kLower, kUpper);
-  std::vector<int> new_index(static_cast<std::size_t>(box.vertices.rows()), -1);
-  std::vector<int> used;
-  for (Eigen::Index t = 0; t < box.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) new_index[static_cast<std::size_t>(box.triangles(t, c))] = 0;
-  Mesh surface;
-  for (std::size_t v = 0; v < new_index.size(); ++v) {
-    if (new_index[v] < 0) continue;
-    new_index[v] = static_cast<int>(used.size());
-    used.push_back(static_cast<int>(v));
-  }
-  surface.vertices.resize(static_cast<Eigen::Index>(used.size()), 3);
-  for (std::size_t v = 0; v < used.size(); ++v)
-    surface.vertices.row(static_cast<Eigen::Index>(v)) = box.vertices.row(used[v]);
-  surface.triangles = box.triangles;
-  for (Eigen::Index t = 0; t < box.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c)
-      surface.triangles(t, c) = new_index[static_cast<std::size_t>(box.triangles(t, c))];
-  return surface;
-}
-
-// OBJ and CSV text written by hand, so the test does not depend on the writers it runs.
-fs::path write_obj(const std::string& name, const Mesh& mesh) {
-  const fs::path path = test_folder() / name;
-  std::ofstream out(path);
-  out << std::setprecision(17);
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
-    out << "v " << mesh.vertices(v, 0) << ' ' << mesh.vertices(v, 1) << ' ' << mesh.vertices(v, 2)
-        << '\n';
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    out << "f " << mesh.triangles(t, 0) + 1 << ' ' << mesh.triangles(t, 1) + 1 << ' '
-        << mesh.triangles(t, 2) + 1 << '\n';
-  return path;
-}
+// The boundary of the 8 x 4 x 4 tet box, without its interior points (a template surface has
+// none).
+Mesh box_surface() { return test::box_surface(kUpper - kLower, Eigen::Vector3i(8, 4, 4)); }
 
 struct Attachment {
   Eigen::Vector3d point, target;
 };
 
+// CSV text written by hand, so the test does not depend on the writers it runs.
 fs::path write_attachments(const std::string& name, const std::vector<Attachment>& attachments) {
   const fs::path path = test_folder() / name;
   std::ofstream out(path);
@@ -125,7 +60,7 @@ fs::path write_attachments(const std::string& name, const std::vector<Attachment
 }
 
 const Eigen::Matrix3d kStretch = Eigen::Vector3d(1.5, 1.0, 1.0).asDiagonal();
-const std::string kStretchFp = "\"1.5 0 0 1 0 1\"";
+const std::string kStretchFp = "1.5 0 0 1 0 1";
 
 // The stress-free shape of a uniform Fp, fixed at the box's centre.
 Vertices stretched(const Vertices& vertices) {
@@ -159,16 +94,16 @@ double max_difference(const Vertices& a, const Vertices& b) {
 }
 
 nlohmann::json read_report(const fs::path& dir) {
-  return nlohmann::json::parse(read_all(dir / "report.json"));
+  return nlohmann::json::parse(test::read_text(dir / "report.json"));
 }
 
 TEST(SimulateCommand, UniformStretchOfASurfaceTemplateMatchesTheAnalyticShape) {
   const Mesh surface = box_surface();
-  const fs::path obj = write_obj("box.obj", surface);
+  const fs::path obj = write_obj_text(test_folder() / "box.obj", surface);
   const fs::path csv = write_attachments("stretch.csv", stretched_ends(surface.vertices));
-  const fs::path dir = output_dir("stretch");
-  const CliRun run = run_cli("simulate " + quoted(obj) + " --fp " + kStretchFp +
-                             " --attachments " + quoted(csv) + " --max-volume 5 -o " + quoted(dir));
+  const fs::path dir = absent_path("stretch");
+  const CliRun run = run_cli({"simulate", obj.string(), "--fp", kStretchFp, "--attachments",
+                              csv.string(), "--max-volume", "5", "-o", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("Newton iteration 1"), std::string::npos) << run.err;
 
@@ -213,12 +148,12 @@ TEST(SimulateCommand, FieldFileGivesTheSameShapeAsTheUniformFp) {
   write_mesh(field.string(), box);
   const fs::path csv = write_attachments("stretch_tets.csv", stretched_ends(box.vertices));
 
-  const fs::path by_field = output_dir("field"), by_fp = output_dir("field_reference");
-  const CliRun field_run = run_cli("simulate " + quoted(vtu) + " --fp-field " + quoted(field) +
-                                   " --attachments " + quoted(csv) + " -o " + quoted(by_field));
+  const fs::path by_field = absent_path("field"), by_fp = absent_path("field_reference");
+  const CliRun field_run = run_cli({"simulate", vtu.string(), "--fp-field", field.string(),
+                                    "--attachments", csv.string(), "-o", by_field.string()});
   ASSERT_EQ(field_run.exit_code, 0) << field_run.err;
-  const CliRun fp_run = run_cli("simulate " + quoted(vtu) + " --fp " + kStretchFp +
-                                " --attachments " + quoted(csv) + " -o " + quoted(by_fp));
+  const CliRun fp_run = run_cli({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments",
+                                 csv.string(), "-o", by_fp.string()});
   ASSERT_EQ(fp_run.exit_code, 0) << fp_run.err;
 
   const Mesh from_field = read_mesh((by_field / "result.vtu").string());
@@ -240,9 +175,9 @@ TEST(SimulateCommand, TetTemplateWithoutBoundaryTrianglesGetsThemFromItsTets) {
   write_mesh(node.string(), box);
   ASSERT_EQ(read_mesh(node.string()).triangles.rows(), 0);
   const fs::path csv = write_attachments("stretch.csv", stretched_ends(box.vertices));
-  const fs::path dir = output_dir("node");
-  const CliRun run = run_cli("simulate " + quoted(node) + " --fp " + kStretchFp +
-                             " --attachments " + quoted(csv) + " -o " + quoted(dir));
+  const fs::path dir = absent_path("node");
+  const CliRun run = run_cli({"simulate", node.string(), "--fp", kStretchFp, "--attachments",
+                              csv.string(), "-o", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Mesh surface = read_mesh((dir / "result.obj").string());
   EXPECT_EQ(surface.triangles.rows(), box.triangles.rows());
@@ -254,13 +189,13 @@ TEST(SimulateCommand, TetTemplateWithoutBoundaryTrianglesGetsThemFromItsTets) {
 
 TEST(SimulateCommand, IdentityWithAttachmentsAtTheTemplateLeavesItUnchanged) {
   const Mesh surface = box_surface();
-  const fs::path obj = write_obj("box.obj", surface);
+  const fs::path obj = write_obj_text(test_folder() / "box.obj", surface);
   const fs::path csv = write_attachments(
       "identity.csv",
       end_attachments(surface.vertices, [](const Eigen::Vector3d& p) { return p; }));
-  const fs::path dir = output_dir("identity");
-  const CliRun run = run_cli("simulate " + quoted(obj) + " --fp \"1 0 0 1 0 1\" --attachments " +
-                             quoted(csv) + " --max-volume 5 -o " + quoted(dir));
+  const fs::path dir = absent_path("identity");
+  const CliRun run = run_cli({"simulate", obj.string(), "--fp", "1 0 0 1 0 1", "--attachments",
+                              csv.string(), "--max-volume", "5", "-o", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Mesh result = read_mesh((dir / "result.obj").string());
   EXPECT_LT(max_difference(result.vertices, surface.vertices), 1e-12 * kSize);
@@ -274,9 +209,9 @@ TEST(SimulateCommand, PinnedFreeObjectTakesTheStressFreeShape) {
   const Mesh box = box_tet_mesh(Eigen::Vector3i(6, 3, 3), kLower, kUpper);
   const fs::path vtu = test_folder() / "box_tets.vtu";
   write_mesh(vtu.string(), box);
-  const fs::path dir = output_dir("pinned");
-  const CliRun run = run_cli("simulate " + quoted(vtu) + " --fp \"1.2 0.1 0 1 0 0.9\" " +
-                             "--pin-rigid -o " + quoted(dir));
+  const fs::path dir = absent_path("pinned");
+  const CliRun run = run_cli(
+      {"simulate", vtu.string(), "--fp", "1.2 0.1 0 1 0 0.9", "--pin-rigid", "-o", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Mesh result = read_mesh((dir / "result.vtu").string());
   // Up to the rigid motion the pin chose, every edge is the template's edge times Fp.
@@ -303,9 +238,9 @@ TEST(SimulateCommand, IterationCapWritesTheLastShapeAndExitsWithTwo) {
   const fs::path csv = write_attachments(
       "identity_tets.csv",
       end_attachments(box.vertices, [](const Eigen::Vector3d& p) { return p; }));
-  const fs::path dir = output_dir("capped");
-  const CliRun run = run_cli("simulate " + quoted(vtu) + " --fp \"2 0 0 1 0 1\" --attachments " +
-                             quoted(csv) + " --max-iterations 1 -o " + quoted(dir));
+  const fs::path dir = absent_path("capped");
+  const CliRun run = run_cli({"simulate", vtu.string(), "--fp", "2 0 0 1 0 1", "--attachments",
+                              csv.string(), "--max-iterations", "1", "-o", dir.string()});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("iteration cap of 1"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("NOT an equilibrium"), std::string::npos) << run.err;
@@ -315,9 +250,10 @@ TEST(SimulateCommand, IterationCapWritesTheLastShapeAndExitsWithTwo) {
 }
 
 // A refused run: exit code 1, one line on stderr that contains `expected`, no result files.
-void expect_refused(const std::string& arguments, const fs::path& dir,
+void expect_refused(std::vector<std::string> args, const fs::path& dir,
                     const std::vector<std::string>& expected) {
-  const CliRun run = run_cli(arguments + " -o " + quoted(dir));
+  args.insert(args.end(), {"-o", dir.string()});
+  const CliRun run = run_cli(args);
   EXPECT_EQ(run.exit_code, 1) << run.err;
   for (const std::string& part : expected) {
     EXPECT_NE(run.err.find(part), std::string::npos) << run.err;
@@ -335,29 +271,27 @@ class SimulateErrors : public ::testing::Test {
   const Mesh box = box_tet_mesh(Eigen::Vector3i(4, 2, 2), kLower, kUpper);
   const fs::path vtu = test_folder() / "errors_box.vtu";
   const fs::path csv = test_folder() / "errors.csv";
-  const fs::path dir = output_dir("refused");
+  const fs::path dir = absent_path("refused");
 };
 
 TEST_F(SimulateErrors, MissingTemplateIsNamed) {
   const fs::path missing = test_folder() / "no-such-template.obj";
-  expect_refused("simulate " + quoted(missing) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(csv),
+  expect_refused({"simulate", missing.string(), "--fp", kStretchFp, "--attachments", csv.string()},
                  dir, {missing.string()});
 }
 
 TEST_F(SimulateErrors, FpWithFiveNumbers) {
-  expect_refused("simulate " + quoted(vtu) + " --fp \"1 0 0 1 0\" --attachments " + quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp", "1 0 0 1 0", "--attachments", csv.string()},
                  dir, {"--fp", "expected 6 numbers", "got 5"});
 }
 
 TEST_F(SimulateErrors, FpThatIsNotPositiveDefinite) {
   // det Fp = 1 > 0, yet two negative stretches.
-  expect_refused("simulate " + quoted(vtu) + " --fp \"-1 0 0 -1 0 1\" --attachments " +
-                     quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp", "-1 0 0 -1 0 1", "--attachments", csv.string()},
                  dir, {"--fp", "not positive definite"});
-  expect_refused("simulate " + quoted(vtu) + " --fp \"0 0 0 1 0 1\" --attachments " + quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp", "0 0 0 1 0 1", "--attachments", csv.string()},
                  dir, {"--fp", "not positive definite"});
-  expect_refused("simulate " + quoted(vtu) + " --fp \"1 0 0 x 0 1\" --attachments " + quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp", "1 0 0 x 0 1", "--attachments", csv.string()},
                  dir, {"--fp", "'x' is not a finite number"});
 }
 
@@ -369,8 +303,8 @@ TEST_F(SimulateErrors, FieldWithAnotherTetCountNamesBothFiles) {
   other.cell_data["s"].col(5).setOnes();
   const fs::path field = test_folder() / "other_field.vtu";
   write_mesh(field.string(), other);
-  expect_refused("simulate " + quoted(vtu) + " --fp-field " + quoted(field) + " --attachments " +
-                     quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp-field", field.string(), "--attachments",
+                  csv.string()},
                  dir,
                  {field.string() + ": ", vtu.string(), std::to_string(other.tets.rows()) + " tets",
                   std::to_string(box.tets.rows())});
@@ -381,8 +315,7 @@ TEST_F(SimulateErrors, BrokenAttachmentCsvNamesTheFileAndLine) {
   std::ofstream(broken) << "template_x,template_y,template_z,target_x,target_y,target_z\n"
                         << "0,0,0,0,0,0\n"
                         << "20,10,abc,20,10,10\n";
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(broken),
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", broken.string()},
                  dir, {broken.string() + ": ", "line 3"});
 }
 
@@ -390,42 +323,40 @@ TEST_F(SimulateErrors, AttachmentFarOutsideTheTemplateNamesItsLabelAndDistance) 
   const fs::path outside = write_attachments(
       "outside.csv", {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)},
                       {Eigen::Vector3d(25, 5, 5), Eigen::Vector3d(25, 5, 5)}});
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(outside),
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", outside.string()},
                  dir, {outside.string() + ": point 2 ('end1')", "5 mm outside"});
 }
 
 TEST_F(SimulateErrors, OpenSurfaceTemplateIsNamed) {
   Mesh open = box_surface();
   open.triangles.conservativeResize(open.triangles.rows() - 1, 3);
-  const fs::path obj = write_obj("open_box.obj", open);
-  expect_refused("simulate " + quoted(obj) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(csv),
+  const fs::path obj = write_obj_text(test_folder() / "open_box.obj", open);
+  expect_refused({"simulate", obj.string(), "--fp", kStretchFp, "--attachments", csv.string()},
                  dir, {obj.string() + ": ", "boundary edges"});
 }
 
 TEST_F(SimulateErrors, NoAttachmentsWithoutPinIsRefused) {
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp, dir,
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp}, dir,
                  {"--attachments", "--pin-rigid", "rigid"});
 }
 
 TEST_F(SimulateErrors, ContradictoryOrMissingOptionsAreRefused) {
-  expect_refused("simulate " + quoted(vtu) + " --attachments " + quoted(csv), dir,
+  expect_refused({"simulate", vtu.string(), "--attachments", csv.string()}, dir,
                  {"--fp", "--fp-field"});
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp + " --fp-field " + quoted(vtu) +
-                     " --attachments " + quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--fp-field", vtu.string(),
+                  "--attachments", csv.string()},
                  dir, {"exactly one of --fp"});
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(csv) + " --pin-rigid",
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", csv.string(),
+                  "--pin-rigid"},
                  dir, {"--pin-rigid is for an object without attachments"});
-  expect_refused("simulate " + quoted(vtu) + " --fp " + kStretchFp + " --attachments " +
-                     quoted(csv) + " --poisson 0.5",
+  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", csv.string(),
+                  "--poisson", "0.5"},
                  dir, {"--poisson", "Poisson's ratio in (-1, 0.5)"});
 }
 
 TEST_F(SimulateErrors, FieldWithoutTheStrainArrayIsNamed) {
-  expect_refused("simulate " + quoted(vtu) + " --fp-field " + quoted(vtu) + " --attachments " +
-                     quoted(csv),
+  expect_refused({"simulate", vtu.string(), "--fp-field", vtu.string(), "--attachments",
+                  csv.string()},
                  dir, {vtu.string() + ": ", "cell array 's' with 6 components"});
 }
 

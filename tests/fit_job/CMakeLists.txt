@@ -2,12 +2,10 @@
 # end to end on a tiny attached case.
 pf_add_gtest(test_fit_job
   SOURCES test_fit_case.cpp test_embedded_surface.cpp
-  LIBS pf_io_case pf_io_markers pf_core
+  LIBS pf_io_case pf_io_markers pf_core pf_test_support
   LABELS fit_job)
 
 pf_add_gtest(test_fit_command
   SOURCES test_fit_command.cpp
-  LIBS pf_io_mesh pf_io_markers nlohmann_json::nlohmann_json
+  LIBS pf_io_mesh pf_io_markers nlohmann_json::nlohmann_json pf_test_support
   LABELS fit_job cli)
-target_compile_definitions(test_fit_command PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
-add_dependencies(test_fit_command plasticfit-cli)

@@ -3,7 +3,7 @@
 #include "io/file_error.h"
 #include "io/fit_case/fit_case.h"
 #include "io/markers/marker_io.h"
-#include "tests/fit_job/fit_job_files.h"
+#include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -145,7 +145,7 @@ TEST(FitCaseFile, FitInputCarriesMarkersAndLabels) {
 }
 
 TEST(FitCaseErrors, MissingCaseTemplateOrMarkersNameTheCase) {
-  const fs::path missing = fs::path(PLASTICFIT_TEST_OUTPUT) / "fit_job" / "no_such_case";
+  const fs::path missing = test::test_folder() / "no_such_case";
   expect_error_naming(file_error([&] { read_fit_case(missing.string()); }), missing.string(),
                       "no such case");
 

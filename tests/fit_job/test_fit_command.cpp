@@ -5,7 +5,9 @@
 #include "core/plastic_fit.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
-#include "tests/fit_job/fit_job_files.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/test_files.h"
+#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,18 +17,19 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <cstdio>
-#include <map>
+#include <filesystem>
 #include <sstream>
-#include <tuple>
+#include <string>
 #include <vector>
 
 namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::CliRun;
 using test::fresh_folder;
 using test::read_text;
+using test::run_cli;
 using test::write_text;
 
 const Eigen::Vector3d kSize(20, 10, 10);
@@ -34,61 +37,17 @@ constexpr double kStretch = 1.25;
 
 Eigen::Vector3d stretched(const Eigen::Vector3d& p) { return {kStretch * p.x(), p.y(), p.z()}; }
 
-// The closed surface of the box [0, size], a grid of `spacing` on each face, outward triangles;
-// with `uvs`, texture coordinates per vertex (any map will do: they must only survive).
-Mesh box_surface(double spacing, bool uvs) {
-  const Eigen::Vector3i cells = (kSize / spacing).array().round().cast<int>();
-  std::map<std::tuple<int, int, int>, int> index;
-  Mesh mesh;
-  std::vector<Eigen::Vector3d> points;
-  const auto vertex = [&](const Eigen::Vector3i& ijk) {
-    const auto key = std::make_tuple(ijk.x(), ijk.y(), ijk.z());
-    const auto [it, added] = index.emplace(key, static_cast<int>(points.size()));
-    if (added) {
-      points.push_back(kSize.cwiseProduct(ijk.cast<double>().cwiseQuotient(cells.cast<double>())));
-    }
-    return it->second;
-  };
-  std::vector<Eigen::Vector3i> triangles;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (const int side : {0, 1}) {
-      for (int a = 0; a < cells(u); ++a) {
-        for (int b = 0; b < cells(v); ++b) {
-          const auto corner = [&](int da, int db) {
-            Eigen::Vector3i ijk;
-            ijk(axis) = side * cells(axis);
-            ijk(u) = a + da;
-            ijk(v) = b + db;
-            return vertex(ijk);
-          };
-          const int c00 = corner(0, 0), c10 = corner(1, 0), c11 = corner(1, 1), c01 = corner(0, 1);
-          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
-          if (side == 1) {
-            triangles.push_back({c00, c10, c11});
-            triangles.push_back({c00, c11, c01});
-          } else {
-            triangles.push_back({c00, c11, c10});
-            triangles.push_back({c00, c01, c11});
-          }
-        }
-      }
-    }
-  }
-  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    mesh.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    mesh.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
-  }
-  if (uvs) {
-    mesh.uvs.resize(mesh.vertices.rows(), 2);
-    mesh.uvs.col(0) = mesh.vertices.col(0) / kSize.x();
-    mesh.uvs.col(1) = (mesh.vertices.col(1) + mesh.vertices.col(2)) / (kSize.y() + kSize.z());
-    mesh.uv_triangles = mesh.triangles;
-  }
+// The closed surface of the box [0, kSize], a grid of `spacing` on each face.
+Mesh box_surface(double spacing) {
+  return test::box_surface(kSize, (kSize / spacing).array().round().cast<int>());
+}
+
+// Texture coordinates per vertex: any map will do, they must only survive.
+Mesh with_uvs(Mesh mesh) {
+  mesh.uvs.resize(mesh.vertices.rows(), 2);
+  mesh.uvs.col(0) = mesh.vertices.col(0) / kSize.x();
+  mesh.uvs.col(1) = (mesh.vertices.col(1) + mesh.vertices.col(2)) / (kSize.y() + kSize.z());
+  mesh.uv_triangles = mesh.triangles;
   return mesh;
 }
 
@@ -116,33 +75,6 @@ void write_markers(const fs::path& dir) {
   write_point_csv((dir / "icp.csv").string(), icp);
 }
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliRun run_cli(const std::vector<std::string>& args, const fs::path& err_file) {
-  std::string command = quoted(PLASTICFIT_CLI);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  command += " 2>" + quoted(err_file.string());
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t count = 0;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, count);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = read_text(err_file);
-  return run;
-}
-
 double mean_distance_to_stretched(const Vertices& result, const Vertices& rest) {
   double sum = 0.0;
   for (Eigen::Index v = 0; v < rest.rows(); ++v) {
@@ -155,12 +87,12 @@ TEST(FitCommand, FitsAStretchedBoxFromAFolderCase) {
   const fs::path dir = fresh_folder("cli_box");
   const fs::path case_dir = dir / "case";
   fs::create_directories(case_dir);
-  const Mesh box = box_surface(2.5, false);
+  const Mesh box = box_surface(2.5);
   write_mesh((case_dir / "template.obj").string(), box);
   write_markers(case_dir);
   const fs::path out = dir / "out" / "nested";  // created by the command
 
-  const CliRun run = run_cli({"fit", case_dir.string(), "-o", out.string()}, dir / "stderr.txt");
+  const CliRun run = run_cli({"fit", case_dir.string(), "-o", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_NE(run.err.find("iteration"), std::string::npos) << "progress on stderr: " << run.err;
 
@@ -207,15 +139,15 @@ TEST(FitCommand, FitsAStretchedBoxFromAFolderCase) {
 
 TEST(FitCommand, CarriesAHighResolutionSurfaceWithItsUvs) {
   const fs::path dir = fresh_folder("cli_highres");
-  write_mesh((dir / "box.obj").string(), box_surface(2.5, false));
-  const Mesh skin = box_surface(1.25, true);
+  write_mesh((dir / "box.obj").string(), box_surface(2.5));
+  const Mesh skin = with_uvs(box_surface(1.25));
   write_mesh((dir / "skin.obj").string(), skin);
   write_markers(dir);
   const std::string case_file = write_text(dir / "case.json", R"({
     "template": "box.obj", "attachments": "attachments.csv", "icp": "icp.csv",
     "high_resolution_surface": "skin.obj", "settings": {"max_iterations_per_stage": 20}})");
   const fs::path out = dir / "out";
-  const CliRun run = run_cli({"fit", case_file, "-o", out.string()}, dir / "stderr.txt");
+  const CliRun run = run_cli({"fit", case_file, "-o", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   const Mesh carried = read_mesh((out / "result_highres.obj").string());
   ASSERT_EQ(carried.vertices.rows(), skin.vertices.rows());
@@ -230,16 +162,14 @@ TEST(FitCommand, CarriesAHighResolutionSurfaceWithItsUvs) {
 
 TEST(FitCommand, ResumesFromAPreviousResultsPlasticStrain) {
   const fs::path dir = fresh_folder("cli_resume");
-  write_mesh((dir / "template.obj").string(), box_surface(2.5, false));
+  write_mesh((dir / "template.obj").string(), box_surface(2.5));
   write_markers(dir);
-  const CliRun first = run_cli({"fit", dir.string(), "-o", (dir / "first").string()},
-                               dir / "stderr.txt");
+  const CliRun first = run_cli({"fit", dir.string(), "-o", (dir / "first").string()});
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string case_file = write_text(dir / "resume.json", R"({
     "template": "template.obj", "attachments": "attachments.csv", "icp": "icp.csv",
     "resume_from": "first/result.vtu"})");
-  const CliRun second = run_cli({"fit", case_file, "-o", (dir / "second").string()},
-                                dir / "stderr.txt");
+  const CliRun second = run_cli({"fit", case_file, "-o", (dir / "second").string()});
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const nlohmann::json report = nlohmann::json::parse(read_text(dir / "second" / "report.json"));
   EXPECT_EQ(fs::path(report["resumed_from"].get<std::string>()), dir / "first" / "result.vtu");
@@ -248,28 +178,28 @@ TEST(FitCommand, ResumesFromAPreviousResultsPlasticStrain) {
   // A file without the template's s is refused, naming it.
   const std::string wrong = write_text(dir / "wrong.json", R"({
     "template": "template.obj", "icp": "icp.csv", "resume_from": "template.obj"})");
-  const CliRun refused = run_cli({"fit", wrong, "-o", (dir / "third").string()},
-                                 dir / "stderr.txt");
+  const CliRun refused = run_cli({"fit", wrong, "-o", (dir / "third").string()});
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_NE(refused.err.find((dir / "template.obj").string()), std::string::npos) << refused.err;
 }
 
 // Runs the CLI with stderr on a pipe and sends it SIGINT once the first iteration is reported,
-// as a user pressing Ctrl-C would. Returns the exit code (-1 if it did not exit normally).
-int run_cli_interrupted_after_first_iteration(const std::vector<std::string>& args,
-                                              std::string& err) {
+// as a user pressing Ctrl-C would. Its stdout is discarded.
+CliRun run_cli_interrupted_after_first_iteration(const std::vector<std::string>& args) {
+  CliRun run;
   int pipe_ends[2];
-  if (pipe(pipe_ends) != 0) return -1;
+  if (pipe(pipe_ends) != 0) return run;
+  const std::string cli = test::cli_executable().string();
   const pid_t child = fork();
   if (child == 0) {
     dup2(pipe_ends[1], STDERR_FILENO);
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDOUT_FILENO);
     close(pipe_ends[0]);
-    std::vector<char*> argv{const_cast<char*>(PLASTICFIT_CLI)};
+    std::vector<char*> argv{const_cast<char*>(cli.c_str())};
     for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
-    execv(PLASTICFIT_CLI, argv.data());
+    execv(cli.c_str(), argv.data());
     _exit(127);
   }
   close(pipe_ends[1]);
@@ -277,8 +207,8 @@ int run_cli_interrupted_after_first_iteration(const std::vector<std::string>& ar
   char buffer[4096];
   ssize_t count = 0;
   while ((count = read(pipe_ends[0], buffer, sizeof buffer)) > 0) {
-    err.append(buffer, static_cast<std::size_t>(count));
-    if (!interrupted && err.find(" iteration 1:") != std::string::npos) {
+    run.err.append(buffer, static_cast<std::size_t>(count));
+    if (!interrupted && run.err.find(" iteration 1:") != std::string::npos) {
       kill(child, SIGINT);
       interrupted = true;
     }
@@ -286,21 +216,21 @@ int run_cli_interrupted_after_first_iteration(const std::vector<std::string>& ar
   close(pipe_ends[0]);
   int status = 0;
   waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.exit_code = test::exit_code_of(status);
+  return run;
 }
 
 TEST(FitCommand, CtrlCStopsAndWritesTheBestResultSoFar) {
   const fs::path dir = fresh_folder("cli_cancel");
-  const Mesh box = box_surface(2.5, false);
+  const Mesh box = box_surface(2.5);
   write_mesh((dir / "template.obj").string(), box);
   write_markers(dir);
   const fs::path out = dir / "out";
   // A few thousand tets: iterations long enough that the fit is still running at the signal.
-  std::string err;
-  const int exit_code = run_cli_interrupted_after_first_iteration(
-      {"fit", dir.string(), "-o", out.string(), "--max-volume", "0.5"}, err);
-  EXPECT_EQ(exit_code, 2) << err;
-  EXPECT_NE(err.find("cancelled"), std::string::npos) << err;
+  const CliRun run = run_cli_interrupted_after_first_iteration(
+      {"fit", dir.string(), "-o", out.string(), "--max-volume", "0.5"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("cancelled"), std::string::npos) << run.err;
   const nlohmann::json report = nlohmann::json::parse(read_text(out / "report.json"));
   EXPECT_EQ(report["status"], "cancelled");
   EXPECT_EQ(read_mesh((out / "result.obj").string()).vertices.rows(), box.vertices.rows());
@@ -309,10 +239,9 @@ TEST(FitCommand, CtrlCStopsAndWritesTheBestResultSoFar) {
 
 TEST(FitCommand, ABrokenCaseExitsWithOneAndNamesTheFile) {
   const fs::path dir = fresh_folder("cli_broken");
-  write_mesh((dir / "template.obj").string(), box_surface(5.0, false));
+  write_mesh((dir / "template.obj").string(), box_surface(5.0));
   const std::string icp = write_text(dir / "icp.csv", "x,y,z\n1,2\n");
-  const CliRun run = run_cli({"fit", dir.string(), "-o", (dir / "out").string()},
-                             dir / "stderr.txt");
+  const CliRun run = run_cli({"fit", dir.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(icp), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));

@@ -1,7 +1,7 @@
 #include "core/material_point.h"
 #include "core/tet_boundary.h"
 #include "core/tet_mesher.h"
-#include "tests/meshing/test_surfaces.h"
+#include "tests/support/test_surfaces.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

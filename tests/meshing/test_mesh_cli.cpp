@@ -3,71 +3,33 @@
 #include "core/tet_boundary.h"
 #include "core/tet_quality.h"
 #include "io/mesh/mesh_io.h"
-#include "tests/meshing/test_surfaces.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/obj_text.h"
+#include "tests/support/test_files.h"
+#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <sstream>
 #include <string>
 
 namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kOutput = fs::path(PLASTICFIT_TEST_OUTPUT) / "meshing_cli";
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& arguments) {
-  fs::create_directories(kOutput);
-  const fs::path out = kOutput / "stdout.txt", err = kOutput / "stderr.txt";
-  const std::string command = std::string("\"") + PLASTICFIT_CLI + "\" " + arguments + " >\"" +
-                              out.string() + "\" 2>\"" + err.string() + "\"";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_all(out), read_all(err)};
-}
-
-// OBJ text written by hand, so the test does not depend on the writer it checks against.
-fs::path write_obj(const std::string& name, const Mesh& mesh) {
-  fs::create_directories(kOutput);
-  const fs::path path = kOutput / name;
-  std::ofstream out(path);
-  out << std::setprecision(17);
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
-    out << "v " << mesh.vertices(v, 0) << ' ' << mesh.vertices(v, 1) << ' ' << mesh.vertices(v, 2)
-        << '\n';
-  }
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    out << "f " << mesh.triangles(t, 0) + 1 << ' ' << mesh.triangles(t, 1) + 1 << ' '
-        << mesh.triangles(t, 2) + 1 << '\n';
-  }
-  return path;
-}
+using test::CliRun;
+using test::run_cli;
+using test::test_folder;
+using test::write_obj_text;
 
 TEST(MeshCommand, WritesATetMeshThatKeepsTheSurface) {
   const Mesh sphere = test::icosphere(2, 30.0);
-  const fs::path input = write_obj("sphere.obj", sphere);
-  const fs::path output = kOutput / "sphere.vtu";
+  const fs::path input = write_obj_text(test_folder() / "sphere.obj", sphere);
+  const fs::path output = test_folder() / "sphere.vtu";
   fs::remove(output);
-  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() +
-                          "\" --max-volume 500 --min-ratio 1.4");
+  const CliRun run = run_cli(
+      {"mesh", input.string(), "-o", output.string(), "--max-volume", "500", "--min-ratio", "1.4"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("162 on the surface"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("min dihedral angle"), std::string::npos) << run.out;
@@ -90,9 +52,9 @@ TEST(MeshCommand, WritesATetMeshThatKeepsTheSurface) {
 TEST(MeshCommand, InwardSurfaceIsFlippedWithANote) {
   Mesh sphere = test::icosphere(1, 10.0);
   sphere.triangles.col(1).swap(sphere.triangles.col(2));
-  const fs::path input = write_obj("inward.obj", sphere);
-  const fs::path output = kOutput / "inward.vtu";
-  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() + "\"");
+  const fs::path input = write_obj_text(test_folder() / "inward.obj", sphere);
+  const fs::path output = test_folder() / "inward.vtu";
+  const CliRun run = run_cli({"mesh", input.string(), "-o", output.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("faced inwards; flipped"), std::string::npos) << run.out;
   const Mesh mesh = read_mesh(output.string());
@@ -104,10 +66,10 @@ TEST(MeshCommand, InwardSurfaceIsFlippedWithANote) {
 TEST(MeshCommand, OpenSurfaceFailsWithOneLineNamingTheFile) {
   Mesh sphere = test::icosphere(1, 10.0);
   sphere.triangles.conservativeResize(sphere.triangles.rows() - 1, 3);
-  const fs::path input = write_obj("open.obj", sphere);
-  const fs::path output = kOutput / "open.vtu";
+  const fs::path input = write_obj_text(test_folder() / "open.obj", sphere);
+  const fs::path output = test_folder() / "open.vtu";
   fs::remove(output);
-  const CliRun run = run_cli("mesh \"" + input.string() + "\" -o \"" + output.string() + "\"");
+  const CliRun run = run_cli({"mesh", input.string(), "-o", output.string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(input.string() + ": "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("boundary edges (holes)"), std::string::npos) << run.err;
@@ -116,9 +78,8 @@ TEST(MeshCommand, OpenSurfaceFailsWithOneLineNamingTheFile) {
 }
 
 TEST(MeshCommand, MissingFileIsNamed) {
-  const std::string missing = (kOutput / "no-such-surface.obj").string();
-  const CliRun run =
-      run_cli("mesh \"" + missing + "\" -o \"" + (kOutput / "x.vtu").string() + "\"");
+  const std::string missing = (test_folder() / "no-such-surface.obj").string();
+  const CliRun run = run_cli({"mesh", missing, "-o", (test_folder() / "x.vtu").string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(missing), std::string::npos) << run.err;
 }

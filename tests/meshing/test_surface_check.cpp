@@ -1,6 +1,6 @@
 #include "core/surface_check.h"
 #include "core/tet_mesher.h"
-#include "tests/meshing/test_surfaces.h"
+#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 

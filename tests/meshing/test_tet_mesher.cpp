@@ -2,7 +2,7 @@
 #include "core/tet_boundary.h"
 #include "core/tet_mesher.h"
 #include "core/tet_quality.h"
-#include "tests/meshing/test_surfaces.h"
+#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tests/meshing/test_surfaces.h"
+#include "tests/support/test_surfaces.h"
 
 #include <array>
 #include <cmath>
@@ -57,14 +57,15 @@ Mesh icosphere(int subdivisions, double radius) {
   return from_lists(points, faces);
 }
 
-Mesh box_surface(const Eigen::Vector3d& size, int n) {
+Mesh box_surface(const Eigen::Vector3d& size, const Eigen::Vector3i& cells) {
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3i> faces;
   std::map<std::array<int, 3>, int> index;  // lattice coordinates -> vertex
   auto vertex = [&](const std::array<int, 3>& ijk) {
     const auto found = index.find(ijk);
     if (found != index.end()) return found->second;
-    points.emplace_back(size[0] * ijk[0] / n, size[1] * ijk[1] / n, size[2] * ijk[2] / n);
+    points.emplace_back(size[0] * ijk[0] / cells[0], size[1] * ijk[1] / cells[1],
+                        size[2] * ijk[2] / cells[2]);
     return index[ijk] = static_cast<int>(points.size()) - 1;
   };
   // For each axis and side, the face spans the two other axes (u, v) with u x v outward.
@@ -72,11 +73,11 @@ Mesh box_surface(const Eigen::Vector3d& size, int n) {
     for (int side = 0; side < 2; ++side) {
       int u = (axis + 1) % 3, v = (axis + 2) % 3;
       if (side == 0) std::swap(u, v);
-      for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < cells[u]; ++i) {
+        for (int j = 0; j < cells[v]; ++j) {
           auto at = [&](int di, int dj) {
             std::array<int, 3> ijk{};
-            ijk[axis] = side * n;
+            ijk[axis] = side * cells[axis];
             ijk[u] = i + di;
             ijk[v] = j + dj;
             return vertex(ijk);
@@ -88,6 +89,10 @@ Mesh box_surface(const Eigen::Vector3d& size, int n) {
     }
   }
   return from_lists(points, faces);
+}
+
+Mesh box_surface(const Eigen::Vector3d& size, int n) {
+  return box_surface(size, Eigen::Vector3i(n, n, n));
 }
 
 Mesh torus(double major_radius, double minor_radius, int ring, int tube) {
