@@ -14,6 +14,7 @@ add_executable(plasticfit-cli
   info_command.cpp
   marker_embedding.cpp
   mesh_command.cpp
+  output_folder.cpp
   plastic_strain_input.cpp
   simulate_command.cpp
   surface_command.cpp

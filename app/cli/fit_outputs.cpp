@@ -1,34 +1,16 @@
 #include "app/cli/fit_outputs.h"
 
+#include "app/cli/output_folder.h"
 #include "app/cli/template_loading.h"
 #include "core/principal_stretches.h"
-#include "io/atomic_file.h"
-#include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
-
-#include <filesystem>
-#include <system_error>
 
 namespace pf::cli {
 
-namespace fs = std::filesystem;
-
 FitOutputFiles prepare_fit_output_dir(const std::string& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) {
-    throw FileError(dir, "cannot create the output folder" +
-                             (error ? ": " + error.message() : std::string()));
-  }
-  const fs::path base(dir);
-  const FitOutputFiles files{(base / "result.obj").string(), (base / "result.vtu").string(),
-                             (base / "report.json").string(), (base / "fit.log").string(),
-                             (base / "result_highres.obj").string()};
-  for (const std::string& path :
-       {files.surface, files.tet_mesh, files.report, files.log, files.high_resolution}) {
-    require_replaceable(path);
-  }
-  return files;
+  const std::vector<std::string> paths = prepare_output_files(
+      dir, {"result.obj", "result.vtu", "report.json", "fit.log", "result_highres.obj"});
+  return {paths[0], paths[1], paths[2], paths[3], paths[4]};
 }
 
 Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result) {

@@ -3,6 +3,7 @@
 // static equilibrium under its attachment springs: the ground truth that fits are tested on.
 #include "app/cli/commands.h"
 #include "app/cli/marker_embedding.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/plastic_strain_input.h"
 #include "app/cli/template_loading.h"
 #include "core/attachment_springs.h"
@@ -21,19 +22,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 namespace pf::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // DESIGN.md "Units": only c_att / E matters; 10 mm per point met markers to <= 0.005 mm.
 constexpr double kAttachmentStiffnessPerYoungsModulus = 10.0;
@@ -90,19 +87,9 @@ void check_arguments(const SimulateArgs& args) {
 }
 
 OutputFiles prepare_output_dir(const std::string& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) {
-    throw FileError(dir, "cannot create the output folder" +
-                             (error ? ": " + error.message() : std::string()));
-  }
-  const fs::path base(dir);
-  OutputFiles files{(base / "result.vtu").string(), (base / "result.obj").string(),
-                    (base / "report.json").string()};
-  for (const std::string& path : {files.mesh, files.surface, files.report}) {
-    require_replaceable(path);
-  }
-  return files;
+  const std::vector<std::string> paths =
+      prepare_output_files(dir, {"result.vtu", "result.obj", "report.json"});
+  return {paths[0], paths[1], paths[2]};
 }
 
 std::vector<MarkerPair> read_attachments(const std::string& path) {
