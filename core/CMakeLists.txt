@@ -8,13 +8,21 @@ add_library(pf_core STATIC
   brent_minimizer.cpp
   conjugate_gradient.cpp
   elastic_model.cpp
+  embedded_surface.cpp
   equilibrium_solver.cpp
+  fit_defaults.cpp
+  fit_markers.cpp
+  fp_clamp.cpp
+  gauss_newton_step.cpp
+  isotropic_remesh.cpp
   material_point.cpp
   mesh.cpp
   marker_rows.cpp
   mesh_topology.cpp
+  plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp
+  principal_stretches.cpp
   rigid_pin.cpp
   self_intersections.cpp
   stable_neo_hookean.cpp
