@@ -6,13 +6,6 @@
 
 namespace pf {
 
-Eigen::Vector3d material_point_position(const MaterialPoint& point, const Tetrahedra& tets,
-                                        const Eigen::VectorXd& x) {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int a = 0; a < 4; ++a) p += point.weights(a) * x.segment<3>(3 * tets(point.tet, a));
-  return p;
-}
-
 void validate_springs(const std::vector<AttachmentSpring>& springs, const Tetrahedra& tets) {
   for (std::size_t k = 0; k < springs.size(); ++k) {
     const AttachmentSpring& spring = springs[k];

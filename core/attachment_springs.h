@@ -20,10 +20,6 @@ struct AttachmentSpring {
   double stiffness = 0.0;                            // c_k, energy per mm^2
 };
 
-// Where the material point is for vertex positions x (3n, vertex-major): A_k x.
-Eigen::Vector3d material_point_position(const MaterialPoint& point, const Tetrahedra& tets,
-                                        const Eigen::VectorXd& x);
-
 // Throws std::invalid_argument when a spring's tet is out of range, its stiffness is negative
 // or its weights or target are not finite.
 void validate_springs(const std::vector<AttachmentSpring>& springs, const Tetrahedra& tets);

@@ -25,7 +25,7 @@ Mesh deformed_surface(const EmbeddedSurface& embedded, const Tetrahedra& tets, c
   Mesh result = embedded.surface;
   for (std::size_t v = 0; v < embedded.points.size(); ++v) {
     result.vertices.row(static_cast<Eigen::Index>(v)) =
-        position(x, tets, embedded.points[v]).transpose();
+        material_point_position(embedded.points[v], tets, as_position_vector(x)).transpose();
   }
   return result;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The linear marker rows of the Gauss-Newton system (paper Eq. 12, Appendix F): for a material
 // point k, A_k = [w1 I3  w2 I3  w3 I3  w4 I3] S_k (3 x 3n), with S_k selecting its tet's
-// vertices, so A_k x = material_point_position(point, tets, x) (core/attachment_springs.h).
+// vertices, so A_k x = material_point_position(point, tets, x) (core/material_point.h).
 // Z = [sqrt(c_k) A_k] J stacks these rows, scaled by sqrt(c_k), over all markers.
 #include "core/material_point.h"
 #include "core/mesh.h"

@@ -60,9 +60,10 @@ Eigen::Vector3d closest_point_barycentric(const Eigen::Vector3d& p, const Eigen:
 
 }  // namespace
 
-Eigen::Vector3d position(const Vertices& x, const Tetrahedra& tets, const MaterialPoint& point) {
+Eigen::Vector3d material_point_position(const MaterialPoint& point, const Tetrahedra& tets,
+                                        Eigen::Ref<const Eigen::VectorXd> x) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 4; ++k) p += point.weights[k] * x.row(tets(point.tet, k)).transpose();
+  for (int a = 0; a < 4; ++a) p += point.weights(a) * x.segment<3>(3 * tets(point.tet, a));
   return p;
 }
 

@@ -14,8 +14,10 @@ struct MaterialPoint {
   Eigen::Vector4d weights = Eigen::Vector4d::Zero();  // barycentric, sum 1
 };
 
-// Where a material point is for vertex positions x (the rest shape or a deformed one).
-Eigen::Vector3d position(const Vertices& x, const Tetrahedra& tets, const MaterialPoint& point);
+// Where the material point is for vertex positions x (3n, vertex-major; the rest shape or a
+// deformed one; as_position_vector() views a Vertices matrix this way): A_k x of Appendix F.
+Eigen::Vector3d material_point_position(const MaterialPoint& point, const Tetrahedra& tets,
+                                        Eigen::Ref<const Eigen::VectorXd> x);
 
 struct Embedding {
   MaterialPoint point;

@@ -31,6 +31,12 @@ struct Mesh {
   bool has_uvs() const { return uv_triangles.rows() > 0; }
 };
 
+// The vertices as one 3n vector (x[3 v + i], vertex-major), the layout of the engine's shapes;
+// a view, not a copy.
+inline Eigen::Map<const Eigen::VectorXd> as_position_vector(const Vertices& vertices) {
+  return {vertices.data(), vertices.size()};
+}
+
 // Axis-aligned bounds of the vertices: row 0 minimum, row 1 maximum.
 Eigen::Matrix<double, 2, 3> bounding_box(const Vertices& vertices);
 

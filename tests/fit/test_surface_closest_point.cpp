@@ -37,7 +37,7 @@ void expect_consistent(const SurfacePoint& sp, const Mesh& mesh, const Vertices&
   ASSERT_GE(sp.point.tet, 0);
   EXPECT_NEAR(sp.point.weights.sum(), 1.0, 1e-12);
   EXPECT_GE(sp.point.weights.minCoeff(), 0.0);
-  const Eigen::Vector3d reproduced = position(x, mesh.tets, sp.point);
+  const Eigen::Vector3d reproduced = material_point_position(sp.point, mesh.tets, as_position_vector(x));
   EXPECT_LT((reproduced - sp.closest).norm(), 1e-10);
   EXPECT_NEAR((sp.closest - target).norm(), sp.distance, 1e-10);
   // Zero weight on the corner opposite the boundary face.

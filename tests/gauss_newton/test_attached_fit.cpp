@@ -127,7 +127,8 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
       {0, 0, -9.5}, {0, 6, 6}, {-0.25 * length, -6, -6}};
   for (const Eigen::Vector3d& p : landmarks) {
     const MaterialPoint mp = embedder.embed(p).point;
-    input.landmarks.push_back({"", p, position(truth.vertices, mesh.tets, mp)});
+    input.landmarks.push_back(
+        {"", p, material_point_position(mp, mesh.tets, as_position_vector(truth.vertices))});
   }
   const FitResult r = fit_attached(input, settings);
   print_fit("Fig. 21", r);

@@ -45,7 +45,8 @@ TEST_F(MaterialPoints, InteriorPointsRoundTrip) {
     const Embedding e = embedder.embed(p);
     expect_valid_weights(e.point);
     EXPECT_EQ(e.distance, 0.0);
-    EXPECT_LT((position(mesh_->vertices, mesh_->tets, e.point) - p).norm(), 1e-12);
+    EXPECT_LT(
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p).norm(), 1e-12);
     ++tested;
   }
   // Mesh vertices and tet centroids are inside too.
@@ -53,7 +54,8 @@ TEST_F(MaterialPoints, InteriorPointsRoundTrip) {
     const Eigen::Vector3d p = mesh_->vertices.row(v);
     const Embedding e = embedder.embed(p);
     EXPECT_EQ(e.distance, 0.0);
-    EXPECT_LT((position(mesh_->vertices, mesh_->tets, e.point) - p).norm(), 1e-12);
+    EXPECT_LT(
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p).norm(), 1e-12);
   }
 }
 
@@ -66,7 +68,8 @@ TEST_F(MaterialPoints, PositionFollowsTheDeformedMesh) {
   a << 1.2, 0.1, 0.0, -0.3, 0.9, 0.2, 0.0, 0.4, 1.5;
   const Eigen::Vector3d t(10.0, -4.0, 2.5);
   const Vertices deformed = (mesh_->vertices * a.transpose()).rowwise() + t.transpose();
-  EXPECT_LT((position(deformed, mesh_->tets, point) - (a * p + t)).norm(), 1e-12);
+  EXPECT_LT(
+        (material_point_position(point, mesh_->tets, as_position_vector(deformed)) - (a * p + t)).norm(), 1e-12);
 }
 
 TEST_F(MaterialPoints, SurfacePointsSnapToTheBoundary) {
@@ -90,7 +93,8 @@ TEST_F(MaterialPoints, SurfacePointsSnapToTheBoundary) {
 
     expect_valid_weights(e.point);
     EXPECT_NEAR(e.distance, std::abs(offset), 1e-9);
-    EXPECT_LT((position(mesh_->vertices, mesh_->tets, e.point) - on).norm(), 1e-9);
+    EXPECT_LT(
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - on).norm(), 1e-9);
     // The snapped point lies on a boundary face: zero weight on the corner opposite it.
     bool on_boundary_face = false;
     for (const TetFace& f : faces) {
@@ -108,7 +112,8 @@ TEST_F(MaterialPoints, OutsidePointsGetTheClosestBoundaryPointAndItsDistance) {
   const Embedding e = embedder.embed(outside);
   expect_valid_weights(e.point);
   EXPECT_NEAR(e.distance, 0.5 * kRadius, 1e-9);
-  EXPECT_LT((position(mesh_->vertices, mesh_->tets, e.point) - vertex).norm(), 1e-9);
+  EXPECT_LT(
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - vertex).norm(), 1e-9);
 
   const Embedding far = embedder.embed(Eigen::Vector3d(1000.0, 0.0, 0.0));
   EXPECT_GT(far.distance, 1000.0 - kRadius - 1e-9);
