@@ -37,10 +37,9 @@ int AabbTree::build(int begin, int end) {
   Eigen::Index axis = 0;
   centres.sizes().maxCoeff(&axis);
   const int middle = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
-                   [&](int a, int b) {
-                     return boxes_[a].center()[axis] < boxes_[b].center()[axis];
-                   });
+  std::nth_element(
+      order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+      [&](int a, int b) { return boxes_[a].center()[axis] < boxes_[b].center()[axis]; });
   const int left = build(begin, middle);
   const int right = build(middle, end);
   nodes_[index].first = left;

@@ -44,9 +44,13 @@ long flood(const std::array<int, 3>& size, const std::vector<std::size_t>& seeds
 
 }  // namespace
 
-long BinaryMask::count() const { return static_cast<long>(std::count(inside.begin(), inside.end(), 1)); }
+long BinaryMask::count() const {
+  return static_cast<long>(std::count(inside.begin(), inside.end(), 1));
+}
 
-double BinaryMask::voxel_volume() const { return std::abs(voxel_to_lps.topLeftCorner<3, 3>().determinant()); }
+double BinaryMask::voxel_volume() const {
+  return std::abs(voxel_to_lps.topLeftCorner<3, 3>().determinant());
+}
 
 Eigen::Vector3d BinaryMask::centroid_lps() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -67,7 +71,8 @@ Eigen::Vector3d BinaryMask::centroid_lps() const {
 }
 
 BinaryMask threshold_above(const Volume& volume, float threshold) {
-  BinaryMask mask{volume.size, std::vector<std::uint8_t>(volume.voxels.size()), volume.voxel_to_lps};
+  BinaryMask mask{volume.size, std::vector<std::uint8_t>(volume.voxels.size()),
+                  volume.voxel_to_lps};
   std::transform(volume.voxels.begin(), volume.voxels.end(), mask.inside.begin(),
                  [threshold](float value) { return static_cast<std::uint8_t>(value > threshold); });
   return mask;
@@ -107,7 +112,8 @@ BinaryMask fill_cavities(const BinaryMask& mask) {
     }
   }
   std::vector<int> outside(mask.inside.size(), 0);
-  flood(mask.size, border, [&](std::size_t w) { return mask.inside[w] == 0; }, outside, 1);
+  flood(
+      mask.size, border, [&](std::size_t w) { return mask.inside[w] == 0; }, outside, 1);
   BinaryMask result = mask;
   for (std::size_t w = 0; w < result.inside.size(); ++w) {
     result.inside[w] = static_cast<std::uint8_t>(outside[w] == 0);

@@ -67,8 +67,8 @@ Mesh box_tet_mesh(const Eigen::Vector3i& cells, const Eigen::Vector3d& lower,
     if (list.size() != 1) continue;
     std::array<int, 4> f = list.front();
     const Eigen::Vector3d a = mesh.vertices.row(f[0]).transpose();
-    const Eigen::Vector3d n = (mesh.vertices.row(f[1]).transpose() - a)
-                                  .cross(mesh.vertices.row(f[2]).transpose() - a);
+    const Eigen::Vector3d n =
+        (mesh.vertices.row(f[1]).transpose() - a).cross(mesh.vertices.row(f[2]).transpose() - a);
     if (n.dot(mesh.vertices.row(f[3]).transpose() - a) > 0.0) std::swap(f[1], f[2]);
     boundary.push_back({f[0], f[1], f[2]});
   }

@@ -32,8 +32,7 @@ double with_sign_of(double magnitude, double sign) {
 
 }  // namespace
 
-LineMinimum brent_minimize(const LineFunction& f, double a, double b,
-                           const BrentOptions& options) {
+LineMinimum brent_minimize(const LineFunction& f, double a, double b, const BrentOptions& options) {
   if (!(a < b)) throw std::invalid_argument("Brent: the interval needs a < b");
   if (!(options.absolute_tolerance > 0.0) || !(options.relative_tolerance >= 0.0) ||
       options.max_evaluations < 1) {

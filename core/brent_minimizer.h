@@ -31,8 +31,8 @@ LineMinimum brent_minimize(const LineFunction& f, double a, double b,
 
 struct LineSearchResult {
   LineMinimum minimum;
-  bool full_step = false;   // eta = 1 was accepted without a search
-  bool decreased = false;   // minimum.value < the current objective
+  bool full_step = false;  // eta = 1 was accepted without a search
+  bool decreased = false;  // minimum.value < the current objective
 };
 
 // DESIGN.md's policy: evaluate eta = 1 and accept it whenever it lowers the objective below

@@ -12,7 +12,7 @@ struct ConjugateGradientResult {
   int iterations = 0;
   double relative_residual = 0.0;  // |h - A y| / |h| of the recursively updated residual
   bool converged = false;
-  double seconds = 0.0;            // wall time of the iterations (seconds / iterations per step)
+  double seconds = 0.0;  // wall time of the iterations (seconds / iterations per step)
 };
 
 // Solves A y = h from y = 0 until |r| <= tolerance |h| or max_iterations.

@@ -42,9 +42,7 @@ TetPositions ElasticModel::positions(const Eigen::VectorXd& x, int t) const {
   return p;
 }
 
-Vector6d ElasticModel::strain(const Eigen::VectorXd& s, int t) const {
-  return s.segment<6>(6 * t);
-}
+Vector6d ElasticModel::strain(const Eigen::VectorXd& s, int t) const { return s.segment<6>(6 * t); }
 
 void ElasticModel::check_sizes(const Eigen::VectorXd& x, const Eigen::VectorXd& s) const {
   if (x.size() != 3 * vertex_count() || s.size() != 6 * tet_count()) {
@@ -113,8 +111,7 @@ void ElasticModel::assemble_gradient_plastic_derivative(const Eigen::VectorXd& x
   std::vector<double> blocks(72 * static_cast<std::size_t>(tet_count()));
   for_each_tet(tet_count(), [&](int t) {
     Eigen::Map<Matrix12x6d>(blocks.data() + 72 * static_cast<std::size_t>(t)) =
-        tet_gradient_plastic_derivative(material_, rest_shapes_[t], positions(x, t),
-                                        strain(s, t));
+        tet_gradient_plastic_derivative(material_, rest_shapes_[t], positions(x, t), strain(s, t));
   });
   scatter_tet_blocks(plastic_, blocks, D);
 }

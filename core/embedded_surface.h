@@ -10,8 +10,8 @@
 namespace pf {
 
 struct EmbeddedSurface {
-  Mesh surface;                      // as given, at rest (triangles, UVs)
-  std::vector<MaterialPoint> points; // one per surface vertex
+  Mesh surface;                       // as given, at rest (triangles, UVs)
+  std::vector<MaterialPoint> points;  // one per surface vertex
   // Largest distance from a vertex to its material point (mm): 0 when every vertex lies in
   // the tets; vertices slightly outside are snapped to the closest boundary point.
   double max_snap_distance = 0.0;

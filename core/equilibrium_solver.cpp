@@ -19,8 +19,8 @@ double max_abs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoe
 }  // namespace
 
 EquilibriumSolver::EquilibriumSolver(const ElasticModel& model,
-                                     std::vector<AttachmentSpring> springs,
-                                     std::vector<int> pinned, EquilibriumSettings settings)
+                                     std::vector<AttachmentSpring> springs, std::vector<int> pinned,
+                                     EquilibriumSettings settings)
     : model_(model),
       springs_(std::move(springs)),
       pinned_(std::move(pinned)),
@@ -196,8 +196,10 @@ EquilibriumResult EquilibriumSolver::solve(const Eigen::VectorXd& s,
     result.energy = energy;
     result.residual = max_abs(g);
     if (!accepted) {
-      result.reason = "the line search found no admissible step that lowers the energy "
-                      "(relative residual " + std::to_string(result.relative_residual()) + ")";
+      result.reason =
+          "the line search found no admissible step that lowers the energy "
+          "(relative residual " +
+          std::to_string(result.relative_residual()) + ")";
       return result;
     }
   }

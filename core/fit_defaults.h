@@ -21,7 +21,7 @@ struct ResolvedFitWeights {
   double icp_max_error_stop = 0;    // mm
 };
 
-constexpr double kReferenceSize = 100.0;     // mm
+constexpr double kReferenceSize = 100.0;  // mm
 constexpr double kReferenceTetCount = 5000.0;
 
 // Settings that are > 0 are kept; the others are derived from the template's bounding-box

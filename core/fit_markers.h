@@ -24,7 +24,7 @@ namespace pf {
 struct MarkerTerm {
   MaterialPoint point;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  double weight = 0.0;  // c_k
+  double weight = 0.0;                               // c_k
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // zero: all three directions
 
   bool along_normal() const { return normal.squaredNorm() > 0.0; }

@@ -35,18 +35,20 @@ double edge_length_for_vertex_count(double area, int vertex_count) {
 
 Mesh remesh_isotropic(const Vertices& vertices, const Triangles& triangles, double edge_length,
                       int iterations) {
-  if (!(edge_length > 0)) throw std::invalid_argument("remeshing: the edge length must be positive");
+  if (!(edge_length > 0))
+    throw std::invalid_argument("remeshing: the edge length must be positive");
   SurfaceMesh surface;
   std::vector<SurfaceMesh::Vertex_index> handles;
   handles.reserve(vertices.rows());
   for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
-    handles.push_back(surface.add_vertex(Kernel::Point_3(vertices(v, 0), vertices(v, 1), vertices(v, 2))));
+    handles.push_back(
+        surface.add_vertex(Kernel::Point_3(vertices(v, 0), vertices(v, 1), vertices(v, 2))));
   }
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     if (surface.add_face(handles[triangles(t, 0)], handles[triangles(t, 1)],
                          handles[triangles(t, 2)]) == SurfaceMesh::null_face()) {
-      throw std::invalid_argument("remeshing: the surface is not an oriented manifold at triangle " +
-                                  std::to_string(t));
+      throw std::invalid_argument(
+          "remeshing: the surface is not an oriented manifold at triangle " + std::to_string(t));
     }
   }
   CGAL::Polygon_mesh_processing::isotropic_remeshing(

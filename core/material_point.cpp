@@ -70,16 +70,19 @@ Eigen::Vector3d material_point_position(const MaterialPoint& point, const Tetrah
 struct MaterialPointEmbedder::Impl {
   Vertices vertices;
   Tetrahedra tets;
-  std::vector<Eigen::Matrix3d> inverse_edges;  // per tet: [x1-x0, x2-x0, x3-x0]^-1
-  std::vector<TetFace> boundary;               // tet face of each boundary triangle
+  std::vector<Eigen::Matrix3d> inverse_edges;     // per tet: [x1-x0, x2-x0, x3-x0]^-1
+  std::vector<TetFace> boundary;                  // tet face of each boundary triangle
   std::vector<Eigen::Vector3i> triangle_corners;  // boundary triangle corners as local tet corners
   AabbTree tet_tree;
   AabbTree triangle_tree;
 
   Impl(Vertices v, Tetrahedra t, std::vector<TetFace> faces, std::vector<Eigen::AlignedBox3d> tb,
        std::vector<Eigen::AlignedBox3d> fb)
-      : vertices(std::move(v)), tets(std::move(t)), boundary(std::move(faces)),
-        tet_tree(std::move(tb)), triangle_tree(std::move(fb)) {}
+      : vertices(std::move(v)),
+        tets(std::move(t)),
+        boundary(std::move(faces)),
+        tet_tree(std::move(tb)),
+        triangle_tree(std::move(fb)) {}
 
   Eigen::Vector3d corner(int tet, int k) const { return vertices.row(tets(tet, k)).transpose(); }
 
@@ -107,9 +110,9 @@ MaterialPointEmbedder::MaterialPointEmbedder(const Mesh& tet_mesh) {
   std::vector<Eigen::AlignedBox3d> face_boxes(faces.size());
   std::vector<Eigen::Vector3i> triangle_corners(faces.size());
   for (std::size_t i = 0; i < faces.size(); ++i) {
-    const Eigen::Vector3i face =
-        tet_mesh.triangles.rows() > 0 ? Eigen::Vector3i(tet_mesh.triangles.row(i).transpose())
-                                      : tet_face_vertices(tet_mesh.tets, faces[i]);
+    const Eigen::Vector3i face = tet_mesh.triangles.rows() > 0
+                                     ? Eigen::Vector3i(tet_mesh.triangles.row(i).transpose())
+                                     : tet_face_vertices(tet_mesh.tets, faces[i]);
     face_boxes[i] = box_of(tet_mesh.vertices, face.data(), 3);
     for (int k = 0; k < 3; ++k) {
       int local = 0;
@@ -125,8 +128,8 @@ MaterialPointEmbedder::MaterialPointEmbedder(const Mesh& tet_mesh) {
     Eigen::Matrix3d edges;
     for (int k = 0; k < 3; ++k) edges.col(k) = impl_->corner(t, k + 1) - impl_->corner(t, 0);
     // A flat tet contains no point of its own; its neighbours cover its box.
-    impl_->inverse_edges[t] = edges.determinant() != 0.0 ? Eigen::Matrix3d(edges.inverse())
-                                                         : Eigen::Matrix3d::Zero();
+    impl_->inverse_edges[t] =
+        edges.determinant() != 0.0 ? Eigen::Matrix3d(edges.inverse()) : Eigen::Matrix3d::Zero();
   }
 }
 
@@ -157,9 +160,9 @@ Embedding MaterialPointEmbedder::snap_to_boundary(const Eigen::Vector3d& p) cons
     const Eigen::Vector3d w = closest_point_barycentric(p, a, b, c);
     return (w[0] * a + w[1] * b + w[2] * c - p).squaredNorm();
   });
-  const Eigen::Vector3d w = closest_point_barycentric(p, m.triangle_point(triangle, 0),
-                                                      m.triangle_point(triangle, 1),
-                                                      m.triangle_point(triangle, 2));
+  const Eigen::Vector3d w =
+      closest_point_barycentric(p, m.triangle_point(triangle, 0), m.triangle_point(triangle, 1),
+                                m.triangle_point(triangle, 2));
   Embedding result;
   result.point.tet = m.boundary[triangle].tet;
   for (int k = 0; k < 3; ++k) result.point.weights[m.triangle_corners[triangle][k]] = w[k];

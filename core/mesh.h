@@ -43,7 +43,8 @@ Eigen::Matrix<double, 2, 3> bounding_box(const Vertices& vertices);
 // Length of the bounding-box diagonal: the "size" of an organ, used to scale defaults.
 double bounding_box_diagonal(const Vertices& vertices);
 
-// Throws std::invalid_argument naming `what` when an index is out of range or a value is not finite.
+// Throws std::invalid_argument naming `what` when an index is out of range or a value is not
+// finite.
 void validate_mesh(const Mesh& mesh, const std::string& what);
 
 }  // namespace pf

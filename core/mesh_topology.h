@@ -8,10 +8,10 @@
 namespace pf {
 
 struct SurfaceTopology {
-  long boundary_edges = 0;        // edges with one triangle: holes
-  long non_manifold_edges = 0;    // edges with three or more triangles
-  long inconsistent_edges = 0;    // edges traversed twice in the same direction
-  long non_manifold_vertices = 0; // vertices whose triangle fan is not one disc
+  long boundary_edges = 0;         // edges with one triangle: holes
+  long non_manifold_edges = 0;     // edges with three or more triangles
+  long inconsistent_edges = 0;     // edges traversed twice in the same direction
+  long non_manifold_vertices = 0;  // vertices whose triangle fan is not one disc
   long unused_vertices = 0;
   long degenerate_triangles = 0;  // repeated vertex index or zero area
   int components = 0;             // connected shells (over shared edges)

@@ -81,9 +81,9 @@ class AttachedFit {
         settings_(settings),
         progress_(progress),
         cancel_(cancel),
-        model_(input.tet_mesh.vertices, input.tet_mesh.tets,
-               StableNeoHookean::from_youngs_modulus(settings.youngs_modulus,
-                                                     settings.poisson_ratio)),
+        model_(
+            input.tet_mesh.vertices, input.tet_mesh.tets,
+            StableNeoHookean::from_youngs_modulus(settings.youngs_modulus, settings.poisson_ratio)),
         weights_(resolve_fit_weights(settings, model_.size(), model_.tet_count())),
         embedder_(input.tet_mesh),
         closest_(input.tet_mesh),
@@ -91,8 +91,7 @@ class AttachedFit {
         woodbury_(tet_adjacency_laplacian(input.tet_mesh.tets)) {
     const double max_distance = kMaxEmbeddingDistance * model_.size();
     landmark_points_ = embed_fit_pairs(embedder_, input.landmarks, "landmark", max_distance);
-    attachment_points_ =
-        embed_fit_pairs(embedder_, input.attachments, "attachment", max_distance);
+    attachment_points_ = embed_fit_pairs(embedder_, input.attachments, "attachment", max_distance);
     std::vector<AttachmentSpring> springs;
     for (std::size_t i = 0; i < attachment_points_.size(); ++i)
       springs.push_back(
@@ -139,12 +138,10 @@ class AttachedFit {
     const double total = seconds_since(start);
     const double known = lt.factorization + lt.z_solves + lt.shape_changes + woodbury_seconds_ +
                          line_search_seconds_ + closest_seconds_;
-    result_.phase_seconds = {{"factorization", lt.factorization},
-                             {"Z solves", lt.z_solves + lt.shape_changes},
-                             {"Woodbury", woodbury_seconds_},
-                             {"line-search equilibria", line_search_seconds_},
-                             {"closest points", closest_seconds_},
-                             {"other", std::max(0.0, total - known)}};
+    result_.phase_seconds = {
+        {"factorization", lt.factorization},  {"Z solves", lt.z_solves + lt.shape_changes},
+        {"Woodbury", woodbury_seconds_},      {"line-search equilibria", line_search_seconds_},
+        {"closest points", closest_seconds_}, {"other", std::max(0.0, total - known)}};
     return std::move(result_);
   }
 
@@ -152,10 +149,9 @@ class AttachedFit {
   std::vector<Stage> stages(bool resume) const {
     const bool has_landmarks = !input_.landmarks.empty();
     const bool has_icp = !input_.icp_targets.empty();
-    const double icp_landmarks =
-        settings_.keep_landmarks_in_icp_stage && has_landmarks
-            ? weights_.alpha * settings_.landmark_weight_in_icp_stage
-            : 0.0;
+    const double icp_landmarks = settings_.keep_landmarks_in_icp_stage && has_landmarks
+                                     ? weights_.alpha * settings_.landmark_weight_in_icp_stage
+                                     : 0.0;
     const Stage last =
         has_icp         ? Stage{"attachments + ICP markers", false, icp_landmarks, true, true}
         : has_landmarks ? Stage{"attachments + landmarks", false, weights_.alpha, false, true}
@@ -167,8 +163,8 @@ class AttachedFit {
         return {{"attachments + landmarks", false, weights_.alpha, false}, last};
       return {last};
     }
-    std::vector<Stage> all{{"uniform plastic strain", true, has_landmarks ? weights_.alpha : 0.0,
-                            false}};
+    std::vector<Stage> all{
+        {"uniform plastic strain", true, has_landmarks ? weights_.alpha : 0.0, false}};
     if (has_landmarks || has_icp) all.push_back({"attachments", false, 0.0, false});
     if (has_landmarks && has_icp)
       all.push_back({"attachments + landmarks", false, weights_.alpha, false});
@@ -185,8 +181,8 @@ class AttachedFit {
   }
 
   std::vector<MarkerTerm> terms_of(const Stage& stage) {
-    std::vector<MarkerTerm> terms = marker_terms(attachment_points_, input_.attachments,
-                                                 weights_.beta);
+    std::vector<MarkerTerm> terms =
+        marker_terms(attachment_points_, input_.attachments, weights_.beta);
     if (stage.landmark_weight > 0) {
       const std::vector<MarkerTerm> l =
           marker_terms(landmark_points_, input_.landmarks, stage.landmark_weight);

@@ -23,24 +23,24 @@ struct FitPair {
 };
 
 struct FitInput {
-  Mesh tet_mesh;                    // tets + boundary triangles (template surface order)
-  std::vector<FitPair> landmarks;   // material point -> scan position
-  std::vector<FitPair> attachments; // material point -> position on the bone
-  std::vector<Eigen::Vector3d> icp_targets;      // must lie on the result's surface
-  std::vector<std::string> icp_labels;           // same length as icp_targets, may be empty
-  Eigen::VectorXd initial_s;        // resume from a previous result's s (6 per tet); empty: none
+  Mesh tet_mesh;                             // tets + boundary triangles (template surface order)
+  std::vector<FitPair> landmarks;            // material point -> scan position
+  std::vector<FitPair> attachments;          // material point -> position on the bone
+  std::vector<Eigen::Vector3d> icp_targets;  // must lie on the result's surface
+  std::vector<std::string> icp_labels;       // same length as icp_targets, may be empty
+  Eigen::VectorXd initial_s;  // resume from a previous result's s (6 per tet); empty: none
 };
 
 struct FitSettings {
   // Weights relative to |L s|^2, per marker (DESIGN.md "Units": in mm with E = 1). Zero or
   // negative means "derive from the template's size" (so organs of 2–30 cm need no tuning).
-  double alpha = 0;              // landmarks and ICP markers
-  double beta = 0;               // attachment energy in the objective
+  double alpha = 0;                 // landmarks and ICP markers
+  double beta = 0;                  // attachment energy in the objective
   double attachment_stiffness = 0;  // spring constant c_att in the equilibrium
   double youngs_modulus = 1.0;
   double poisson_ratio = 0.45;
   // Stages: attachments only (constant s first), + landmarks, then attachments + ICP markers.
-  bool keep_landmarks_in_icp_stage = true;  // the paper drops them; keeping costs nothing
+  bool keep_landmarks_in_icp_stage = true;    // the paper drops them; keeping costs nothing
   double landmark_weight_in_icp_stage = 0.1;  // relative to alpha when kept
   int max_iterations_per_stage = 20;
   double icp_max_error_stop = 0;  // mm; <= 0: derived from the template's size
@@ -75,17 +75,17 @@ struct FitProgress {
 
 struct FitResult {
   Eigen::VectorXd x, s;
-  MarkerErrors before, after;   // before: the template as given (after any initial alignment)
+  MarkerErrors before, after;  // before: the template as given (after any initial alignment)
   std::vector<FitIteration> log;
   std::vector<std::pair<std::string, double>> stage_seconds;
   // Where the time went: "factorization" (K), "Z solves", "Woodbury", "line-search equilibria",
   // "closest points", "other".
   std::vector<std::pair<std::string, double>> phase_seconds;
-  double objective = 0;         // of the returned iterate, in its stage's terms
+  double objective = 0;  // of the returned iterate, in its stage's terms
   int clamp_events = 0;
-  std::string stop_reason;      // "max ICP error reached", "step below eta_stop", ...
+  std::string stop_reason;  // "max ICP error reached", "step below eta_stop", ...
   bool cancelled = false;
-  bool diverged = false;        // best shape kept and returned anyway
+  bool diverged = false;  // best shape kept and returned anyway
 };
 
 // Stages: a uniform s fitted to the attachments and landmarks, then attachments only,

@@ -31,8 +31,8 @@ Eigen::VectorXd stretch_ratios(const PrincipalStretches& stretches) {
   Eigen::VectorXd ratios(stretches.rows());
   for (Eigen::Index t = 0; t < stretches.rows(); ++t) {
     const double smallest = stretches(t, 2);
-    ratios(t) = smallest > 0.0 ? stretches(t, 0) / smallest
-                               : std::numeric_limits<double>::infinity();
+    ratios(t) =
+        smallest > 0.0 ? stretches(t, 0) / smallest : std::numeric_limits<double>::infinity();
   }
   return ratios;
 }

@@ -12,7 +12,7 @@
 namespace pf {
 
 std::vector<std::pair<int, int>> self_intersecting_triangle_pairs(const Vertices& vertices,
-                                                                   const Triangles& triangles) {
+                                                                  const Triangles& triangles) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
   using Face = SurfaceMesh::Face_index;
@@ -25,12 +25,14 @@ std::vector<std::pair<int, int>> self_intersecting_triangle_pairs(const Vertices
         surface.add_vertex(Kernel::Point_3(vertices(v, 0), vertices(v, 1), vertices(v, 2))));
   }
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
-    const Face face = surface.add_face(vertex_handles[triangles(t, 0)],
-                                       vertex_handles[triangles(t, 1)],
-                                       vertex_handles[triangles(t, 2)]);
+    const Face face =
+        surface.add_face(vertex_handles[triangles(t, 0)], vertex_handles[triangles(t, 1)],
+                         vertex_handles[triangles(t, 2)]);
     if (face == SurfaceMesh::null_face()) {
-      throw std::invalid_argument("self-intersection test: the surface is not an oriented "
-                                  "manifold (triangle " + std::to_string(t) + ")");
+      throw std::invalid_argument(
+          "self-intersection test: the surface is not an oriented "
+          "manifold (triangle " +
+          std::to_string(t) + ")");
     }
   }
 

@@ -11,6 +11,6 @@ namespace pf {
 // Precondition: the triangles form an oriented manifold surface (check_surface_for_meshing
 // verifies this first). Pairs are (smaller index, larger index), sorted.
 std::vector<std::pair<int, int>> self_intersecting_triangle_pairs(const Vertices& vertices,
-                                                                   const Triangles& triangles);
+                                                                  const Triangles& triangles);
 
 }  // namespace pf

@@ -19,12 +19,12 @@ Vector9d vec(const Eigen::Matrix3d& m) { return Eigen::Map<const Vector9d>(m.dat
 }  // namespace
 
 StableNeoHookean StableNeoHookean::from_youngs_modulus(double youngs_modulus,
-                                                      double poisson_ratio) {
+                                                       double poisson_ratio) {
   if (!(youngs_modulus > 0.0) || !(poisson_ratio > -1.0) || !(poisson_ratio < 0.5)) {
-    throw std::invalid_argument("stable neo-Hookean material: need Young's modulus > 0 and "
-                                "Poisson's ratio in (-1, 0.5), got E = " +
-                                std::to_string(youngs_modulus) +
-                                ", nu = " + std::to_string(poisson_ratio));
+    throw std::invalid_argument(
+        "stable neo-Hookean material: need Young's modulus > 0 and "
+        "Poisson's ratio in (-1, 0.5), got E = " +
+        std::to_string(youngs_modulus) + ", nu = " + std::to_string(poisson_ratio));
   }
   const double mu_lame = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
   const double lambda_lame =

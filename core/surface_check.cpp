@@ -156,8 +156,8 @@ void check_surface_for_meshing(const Vertices& vertices, const Triangles& triang
     for (std::size_t i = 0; i < std::min(pairs.size(), kListedOffenders); ++i) {
       out << (i ? ", " : " ") << pairs[i].first << " x " << pairs[i].second;
     }
-    out << (pairs.size() > kListedOffenders ? ", ...)" : ")") << " involving "
-        << involved.size() << " triangles";
+    out << (pairs.size() > kListedOffenders ? ", ...)" : ")") << " involving " << involved.size()
+        << " triangles";
     throw std::invalid_argument(out.str());
   }
 

@@ -68,8 +68,7 @@ struct SurfaceClosestPoints::Impl {
   Tree tree;
 };
 
-SurfaceClosestPoints::SurfaceClosestPoints(const Mesh& tet_mesh)
-    : impl_(std::make_unique<Impl>()) {
+SurfaceClosestPoints::SurfaceClosestPoints(const Mesh& tet_mesh) : impl_(std::make_unique<Impl>()) {
   if (!tet_mesh.has_tets())
     throw std::invalid_argument("closest surface points need a tetrahedral mesh");
   Impl& d = *impl_;
@@ -112,16 +111,17 @@ void SurfaceClosestPoints::update(const Eigen::VectorXd& positions) {
 
 SurfacePoint SurfaceClosestPoints::closest(const Eigen::Vector3d& target) const {
   const Impl& d = *impl_;
-  if (!target.allFinite()) throw std::invalid_argument("closest surface point: target is not finite");
+  if (!target.allFinite())
+    throw std::invalid_argument("closest surface point: target is not finite");
   const auto [point, primitive] =
       d.tree.closest_point_and_primitive(Point(target.x(), target.y(), target.z()));
   SurfacePoint out;
   out.face = static_cast<int>(primitive - d.triangles.cbegin());
   const TetFace& face = d.faces[out.face];
   const Eigen::Vector3i v = d.face_vertices.row(out.face).transpose();
-  const Eigen::Vector3d w = barycentric_on_triangle(
-      to_eigen(point), d.x.row(v[0]).transpose(), d.x.row(v[1]).transpose(),
-      d.x.row(v[2]).transpose());
+  const Eigen::Vector3d w =
+      barycentric_on_triangle(to_eigen(point), d.x.row(v[0]).transpose(), d.x.row(v[1]).transpose(),
+                              d.x.row(v[2]).transpose());
   out.point.tet = face.tet;
   out.point.weights.setZero();
   for (int j = 0; j < 3; ++j) out.point.weights[kTetFaceCorners[face.face][j]] = w[j];

@@ -14,9 +14,9 @@
 namespace pf {
 
 struct SurfacePoint {
-  MaterialPoint point;               // material_point_position(point, tets, x) == closest
+  MaterialPoint point;  // material_point_position(point, tets, x) == closest
   Eigen::Vector3d closest = Eigen::Vector3d::Zero();
-  double distance = 0.0;             // |closest - target|
+  double distance = 0.0;  // |closest - target|
   int face = -1;  // the boundary face: row of mesh.triangles, else of tet_boundary_faces(tets)
 };
 

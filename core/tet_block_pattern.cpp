@@ -29,16 +29,15 @@ TetBlockPattern stiffness_pattern(const Tetrahedra& tets, int vertex_count) {
   pattern.block_rows = 12;
   pattern.block_size = 144;
   const std::vector<double> zeros(inner.size(), 0.0);
-  pattern.matrix =
-      Eigen::Map<const SparseMatrixd>(dofs, dofs, outer.back(), outer.data(), inner.data(),
-                                      zeros.data());
+  pattern.matrix = Eigen::Map<const SparseMatrixd>(dofs, dofs, outer.back(), outer.data(),
+                                                   inner.data(), zeros.data());
   pattern.positions.resize(144 * static_cast<std::size_t>(tets.rows()));
   for (int t = 0; t < tets.rows(); ++t)
     for (int a = 0; a < 4; ++a) {
       const auto& list = neighbours[tets(t, a)];
       for (int b = 0; b < 4; ++b) {
-        const int rank = static_cast<int>(
-            std::lower_bound(list.begin(), list.end(), tets(t, b)) - list.begin());
+        const int rank =
+            static_cast<int>(std::lower_bound(list.begin(), list.end(), tets(t, b)) - list.begin());
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) {
             const int column = 3 * a + i;

@@ -26,7 +26,7 @@ struct Kinematics {
   Eigen::Matrix3d B;                // Dm^{-1} G, so that Fe = Ds B
   Eigen::Matrix3d deformed_edges;   // Ds
   Eigen::Matrix3d Fe;
-  double volume = 0.0;              // V = det(Fp) V0
+  double volume = 0.0;  // V = det(Fp) V0
 };
 
 Kinematics kinematics(const TetRestShape& rest, const TetPositions& x, const Vector6d& s) {
@@ -65,8 +65,8 @@ TetRestShape tet_rest_shape(const TetPositions& rest) {
 
 double tet_signed_volume(const TetPositions& x) { return edge_matrix(x).determinant() / 6.0; }
 
-double tet_energy(const StableNeoHookean& material, const TetRestShape& rest,
-                  const TetPositions& x, const Vector6d& s) {
+double tet_energy(const StableNeoHookean& material, const TetRestShape& rest, const TetPositions& x,
+                  const Vector6d& s) {
   const Kinematics k = kinematics(rest, x, s);
   return k.volume * material.energy_density(k.Fe);
 }
@@ -112,8 +112,7 @@ Matrix12x6d tet_gradient_plastic_derivative(const StableNeoHookean& material,
     const Vector9d dPvec = dP * Eigen::Map<const Vector9d>(dFe.data());
     const Eigen::Map<const Eigen::Matrix3d> dPmat(dPvec.data());
     const Eigen::Matrix<double, 3, 4> d_gradient =
-        (dV * P + k.volume * dPmat) * w.transpose() +
-        k.volume * P * vertex_weights(dB).transpose();
+        (dV * P + k.volume * dPmat) * w.transpose() + k.volume * P * vertex_weights(dB).transpose();
     result.col(c) = as_vertex_vector(d_gradient);
   }
   return result;

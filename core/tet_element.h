@@ -31,8 +31,8 @@ TetRestShape tet_rest_shape(const TetPositions& rest);
 
 double tet_signed_volume(const TetPositions& x);
 
-double tet_energy(const StableNeoHookean& material, const TetRestShape& rest,
-                  const TetPositions& x, const Vector6d& s);
+double tet_energy(const StableNeoHookean& material, const TetRestShape& rest, const TetPositions& x,
+                  const Vector6d& s);
 
 Vector12d tet_energy_gradient(const StableNeoHookean& material, const TetRestShape& rest,
                               const TetPositions& x, const Vector6d& s);

@@ -52,7 +52,8 @@ void require_valid_tets(const Vertices& vertices, const Tetrahedra& tets, const 
   throw std::invalid_argument(what + ": " + std::to_string(bad.size()) + " of " +
                               std::to_string(tets.rows()) +
                               " tetrahedra have zero or negative volume (inverted or degenerate): "
-                              "tets " + list);
+                              "tets " +
+                              list);
 }
 
 }  // namespace pf

@@ -24,8 +24,9 @@ std::string tetgen_switches(const TetMeshOptions& options) {
   }
   if (!(options.min_ratio == 0.0 || options.min_ratio >= 1.0) ||
       !std::isfinite(options.min_ratio)) {
-    throw std::invalid_argument("tet meshing: the radius-edge ratio bound must be >= 1 (or 0 to "
-                                "turn quality refinement off)");
+    throw std::invalid_argument(
+        "tet meshing: the radius-edge ratio bound must be >= 1 (or 0 to "
+        "turn quality refinement off)");
   }
   if (!(options.min_dihedral_degrees >= 0.0 && options.min_dihedral_degrees < 70.0)) {
     throw std::invalid_argument("tet meshing: the dihedral angle bound must be in [0, 70) degrees");
@@ -45,13 +46,20 @@ std::string tetgen_switches(const TetMeshOptions& options) {
 
 std::string tetgen_failure(int code) {
   switch (code) {
-    case 1: return "TetGen ran out of memory (try a larger maximum tet volume)";
-    case 2: return "TetGen hit an internal error";
-    case 3: return "TetGen found a self-intersection of the surface";
-    case 4: return "TetGen found a very small input feature (nearly touching parts of the surface)";
-    case 5: return "TetGen found two very close surface triangles";
-    case 10: return "TetGen rejected the input surface";
-    default: return "TetGen failed with code " + std::to_string(code);
+    case 1:
+      return "TetGen ran out of memory (try a larger maximum tet volume)";
+    case 2:
+      return "TetGen hit an internal error";
+    case 3:
+      return "TetGen found a self-intersection of the surface";
+    case 4:
+      return "TetGen found a very small input feature (nearly touching parts of the surface)";
+    case 5:
+      return "TetGen found two very close surface triangles";
+    case 10:
+      return "TetGen rejected the input surface";
+    default:
+      return "TetGen failed with code " + std::to_string(code);
   }
 }
 

@@ -16,7 +16,9 @@ Eigen::Matrix4d voxel_to_lps_matrix(const Eigen::Vector3d& origin, const Eigen::
   return m;
 }
 
-Eigen::Vector3d Volume::spacing() const { return voxel_to_lps.topLeftCorner<3, 3>().colwise().norm(); }
+Eigen::Vector3d Volume::spacing() const {
+  return voxel_to_lps.topLeftCorner<3, 3>().colwise().norm();
+}
 
 Eigen::Vector3d Volume::origin() const { return voxel_to_lps.topRightCorner<3, 1>(); }
 

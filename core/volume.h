@@ -14,9 +14,9 @@ struct Volume {
   std::vector<float> voxels;         // i fastest, then j, then k
   // Maps a voxel index (i, j, k, 1), 0-based, to the LPS position of the voxel's centre in mm.
   Eigen::Matrix4d voxel_to_lps = Eigen::Matrix4d::Identity();
-  std::string source;                // the file or folder it was read from
-  std::string pixel_type;            // the type stored in the file, e.g. "uint8", "int16"
-  std::vector<std::string> warnings; // what the user must be told about how it was read
+  std::string source;                 // the file or folder it was read from
+  std::string pixel_type;             // the type stored in the file, e.g. "uint8", "int16"
+  std::vector<std::string> warnings;  // what the user must be told about how it was read
 
   Eigen::Vector3d spacing() const;    // column norms of the linear part
   Eigen::Vector3d origin() const;     // LPS position of voxel (0, 0, 0)

@@ -124,8 +124,7 @@ WoodburySolver::WoodburySolver(const Eigen::SparseMatrix<double>& scalar_laplaci
   impl_->m = m;
   impl_->weight = plastic_laplacian_weights();
   impl_->laplacian = scalar_laplacian;
-  const Eigen::SparseMatrix<double> grounded =
-      scalar_laplacian.bottomRightCorner(m - 1, m - 1);
+  const Eigen::SparseMatrix<double> grounded = scalar_laplacian.bottomRightCorner(m - 1, m - 1);
   impl_->grounded.compute(grounded);
   if (impl_->grounded.info() != Eigen::Success) {
     throw std::invalid_argument("the tet Laplacian grounded at tet 0 is not positive definite");

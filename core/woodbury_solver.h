@@ -49,9 +49,9 @@ class WoodburySolver {
   WoodburySolution solve(const Eigen::VectorXd& h, const WoodburyOptions& options = {}) const;
 
   // The operators, exposed for tests, for the matrix-free CG comparison and for the objective.
-  Eigen::VectorXd apply_laplacian(const Eigen::VectorXd& s) const;   // L s
-  Eigen::VectorXd apply_hessian(const Eigen::VectorXd& y) const;     // L(L y) + Z^T (Z y)
-  Eigen::VectorXd apply_base(const Eigen::VectorXd& s) const;        // B s
+  Eigen::VectorXd apply_laplacian(const Eigen::VectorXd& s) const;     // L s
+  Eigen::VectorXd apply_hessian(const Eigen::VectorXd& y) const;       // L(L y) + Z^T (Z y)
+  Eigen::VectorXd apply_base(const Eigen::VectorXd& s) const;          // B s
   Eigen::VectorXd apply_base_inverse(const Eigen::VectorXd& g) const;  // B^{-1} g
 
  private:

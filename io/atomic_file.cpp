@@ -22,7 +22,8 @@ std::string temporary_name(const std::string& path) {
 
 void fsync_file(const std::string& file, const std::string& target) {
   const int fd = ::open(file.c_str(), O_RDONLY);
-  if (fd < 0) throw FileError(target, std::string("cannot reopen for sync: ") + std::strerror(errno));
+  if (fd < 0)
+    throw FileError(target, std::string("cannot reopen for sync: ") + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
@@ -40,7 +41,8 @@ void commit(const std::string& temporary, const std::string& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
   replace_file_atomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw FileError(path, std::string("cannot create the file: ") + std::strerror(errno));

@@ -9,7 +9,8 @@ namespace pf {
 
 // Calls `write` with a stream to a temporary file and renames it to `path` on success.
 // Throws FileError naming `path` if writing, flushing or renaming fails; the old file survives.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 // For writers that need a file name (e.g. VTK's): `write` gets the temporary path to write to.
 void replace_file_atomically(const std::string& path,

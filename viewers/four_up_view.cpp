@@ -24,9 +24,12 @@ FourUpView::FourUpView(ViewerScene* scene, QWidget* parent)
 
 SliceView* FourUpView::sliceView(SliceOrientation orientation) const {
   switch (orientation) {
-    case SliceOrientation::Axial: return axial_;
-    case SliceOrientation::Coronal: return coronal_;
-    case SliceOrientation::Sagittal: return sagittal_;
+    case SliceOrientation::Axial:
+      return axial_;
+    case SliceOrientation::Coronal:
+      return coronal_;
+    case SliceOrientation::Sagittal:
+      return sagittal_;
   }
   return nullptr;
 }

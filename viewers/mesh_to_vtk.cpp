@@ -36,8 +36,9 @@ Triangles tet_boundary_faces(const Tetrahedra& tets) {
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> surface_polydata(const Mesh& mesh) {
-  const Triangles triangles =
-      mesh.triangles.rows() > 0 || !mesh.has_tets() ? mesh.triangles : tet_boundary_faces(mesh.tets);
+  const Triangles triangles = mesh.triangles.rows() > 0 || !mesh.has_tets()
+                                  ? mesh.triangles
+                                  : tet_boundary_faces(mesh.tets);
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(mesh.vertices.rows());

@@ -11,9 +11,12 @@ namespace pf {
 
 const char* slice_orientation_name(SliceOrientation orientation) {
   switch (orientation) {
-    case SliceOrientation::Axial: return "Axial";
-    case SliceOrientation::Coronal: return "Coronal";
-    case SliceOrientation::Sagittal: return "Sagittal";
+    case SliceOrientation::Axial:
+      return "Axial";
+    case SliceOrientation::Coronal:
+      return "Coronal";
+    case SliceOrientation::Sagittal:
+      return "Sagittal";
   }
   return "";
 }

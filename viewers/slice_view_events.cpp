@@ -37,7 +37,9 @@ bool SliceView::eventFilter(QObject* watched, QEvent* event) {
       auto* mouse = static_cast<QMouseEvent*>(event);
       const QPoint delta = mouse->pos() - impl_->drag_last;
       switch (impl_->drag) {
-        case DragMode::Cursor: impl_->scene->setCursor(lpsAtPosition(mouse->pos())); break;
+        case DragMode::Cursor:
+          impl_->scene->setCursor(lpsAtPosition(mouse->pos()));
+          break;
         case DragMode::WindowLevel: {
           const Volume* volume = impl_->scene->volume();
           if (!volume) break;
@@ -62,8 +64,11 @@ bool SliceView::eventFilter(QObject* watched, QEvent* event) {
           impl_->render();
           break;
         }
-        case DragMode::Zoom: zoomBy(std::pow(1.01, -delta.y())); break;
-        case DragMode::None: break;
+        case DragMode::Zoom:
+          zoomBy(std::pow(1.01, -delta.y()));
+          break;
+        case DragMode::None:
+          break;
       }
       impl_->drag_last = mouse->pos();
       if (impl_->scene->volume()) emit hovered(lpsAtPosition(mouse->pos()));
@@ -87,11 +92,18 @@ bool SliceView::eventFilter(QObject* watched, QEvent* event) {
       auto* key = static_cast<QKeyEvent*>(event);
       switch (key->key()) {
         case Qt::Key_Up:
-        case Qt::Key_PageUp: scrollSlices(1); return true;
+        case Qt::Key_PageUp:
+          scrollSlices(1);
+          return true;
         case Qt::Key_Down:
-        case Qt::Key_PageDown: scrollSlices(-1); return true;
-        case Qt::Key_R: resetView(); return true;
-        default: return false;
+        case Qt::Key_PageDown:
+          scrollSlices(-1);
+          return true;
+        case Qt::Key_R:
+          resetView();
+          return true;
+        default:
+          return false;
       }
     }
     case QEvent::Resize: {
@@ -100,7 +112,8 @@ bool SliceView::eventFilter(QObject* watched, QEvent* event) {
       if (!impl_->camera_adjusted) impl_->resetCamera();
       return handled;
     }
-    default: return QWidget::eventFilter(watched, event);
+    default:
+      return QWidget::eventFilter(watched, event);
   }
 }
 

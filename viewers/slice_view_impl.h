@@ -95,7 +95,8 @@ struct SliceView::Impl {
                                              grid.uv_origin.y() + 0.5 * height, 0.0, 1.0))
             .head<3>();
     const Eigen::Vector3d focal =
-        centre_uv_on_plane + axes.toward_viewer * axes.toward_viewer.dot(cursor - centre_uv_on_plane);
+        centre_uv_on_plane +
+        axes.toward_viewer * axes.toward_viewer.dot(cursor - centre_uv_on_plane);
     const double distance = 2.0 * (width + height) + 100.0;
     const Eigen::Vector3d position = focal + axes.toward_viewer * distance;
     vtkCamera* camera = view.renderer->GetActiveCamera();
@@ -103,7 +104,8 @@ struct SliceView::Impl {
     camera->SetFocalPoint(focal.data());
     camera->SetPosition(position.data());
     camera->SetViewUp(axes.up.data());
-    const double aspect = std::max(1, view.widget->width()) / double(std::max(1, view.widget->height()));
+    const double aspect =
+        std::max(1, view.widget->width()) / double(std::max(1, view.widget->height()));
     camera->SetParallelScale(0.5 * std::max(height, width / aspect) * 1.05);
     view.renderer->ResetCameraClippingRange();
     camera_adjusted = false;

@@ -8,8 +8,8 @@
 namespace pf {
 namespace {
 
-vtkSmartPointer<vtkTextActor> make_label(vtkRenderer* renderer, double x, double y,
-                                         int horizontal, int vertical) {
+vtkSmartPointer<vtkTextActor> make_label(vtkRenderer* renderer, double x, double y, int horizontal,
+                                         int vertical) {
   auto label = vtkSmartPointer<vtkTextActor>::New();
   label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   label->GetPositionCoordinate()->SetValue(x, y);

@@ -25,9 +25,8 @@ struct ViewerScene::Impl {
 };
 
 QColor mesh_palette_color(int index) {
-  static const QColor palette[] = {QColor(255, 60, 60),  QColor(60, 220, 60),
-                                   QColor(70, 140, 255), QColor(255, 200, 0),
-                                   QColor(230, 70, 230), QColor(0, 220, 220)};
+  static const QColor palette[] = {QColor(255, 60, 60), QColor(60, 220, 60),  QColor(70, 140, 255),
+                                   QColor(255, 200, 0), QColor(230, 70, 230), QColor(0, 220, 220)};
   return palette[index % (sizeof(palette) / sizeof(palette[0]))];
 }
 

@@ -15,8 +15,7 @@ const std::vector<WindowLevelPreset>& ct_window_level_presets() {
   return presets;
 }
 
-WindowLevel percentile_window_level(const Volume& volume, double low_percent,
-                                    double high_percent) {
+WindowLevel percentile_window_level(const Volume& volume, double low_percent, double high_percent) {
   if (volume.voxels.empty()) return {};
   const std::size_t stride = std::max<std::size_t>(1, volume.voxels.size() / 1000000);
   std::vector<float> values;

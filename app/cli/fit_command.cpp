@@ -117,8 +117,8 @@ void run_fit(const FitArgs& args) {
   Mesh tet_mesh = load_template_tet_mesh(fit_case.template_path, args.mesh_options, std::cerr);
   Eigen::VectorXd initial_s;
   if (!fit_case.resume_from.empty()) {
-    initial_s = read_plastic_strain_field(fit_case.resume_from, tet_mesh.tets,
-                                          fit_case.template_path);
+    initial_s =
+        read_plastic_strain_field(fit_case.resume_from, tet_mesh.tets, fit_case.template_path);
   }
   std::optional<EmbeddedSurface> high_resolution;
   if (!fit_case.high_resolution_surface.empty()) {
@@ -154,11 +154,11 @@ void run_fit(const FitArgs& args) {
   write_fit_outputs(files, run, high_resolution ? &*high_resolution : nullptr);
 
   const MarkerErrors& after = result.after;
-  std::cout << files.surface << ": " << result.log.size() << " iterations in " << seconds
-            << " s (" << result.stop_reason << ")";
+  std::cout << files.surface << ": " << result.log.size() << " iterations in " << seconds << " s ("
+            << result.stop_reason << ")";
   if (!after.icp.empty()) {
-    std::cout << ", ICP error mean " << after.mean(after.icp) << " mm, max "
-              << after.max(after.icp) << " mm";
+    std::cout << ", ICP error mean " << after.mean(after.icp) << " mm, max " << after.max(after.icp)
+              << " mm";
   }
   if (!after.landmarks.empty()) {
     std::cout << ", landmark error mean " << after.mean(after.landmarks) << " mm, max "

@@ -20,9 +20,8 @@ Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result) {
   mesh.vertices = Eigen::Map<const Vertices>(result.x.data(), n, 3);
   mesh.tets = template_tets.tets;
   mesh.triangles = template_tets.triangles;
-  mesh.cell_data["s"] =
-      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(result.s.data(),
-                                                                                  tets, 6);
+  mesh.cell_data["s"] = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>>(
+      result.s.data(), tets, 6);
   const PrincipalStretches stretches = principal_stretches(result.s);
   mesh.cell_data["principal_stretches"] = stretches;
   mesh.cell_data["stretch_ratio"] = stretch_ratios(stretches);
@@ -35,8 +34,7 @@ void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
   write_mesh(files.surface, template_surface(run.input.tet_mesh, tets.vertices));
   write_mesh(files.tet_mesh, tets);
   if (high_resolution) {
-    write_mesh(files.high_resolution,
-               deformed_surface(*high_resolution, tets.tets, tets.vertices));
+    write_mesh(files.high_resolution, deformed_surface(*high_resolution, tets.tets, tets.vertices));
   }
   write_fit_report(files.report, run);
 }

@@ -50,11 +50,11 @@ void add_voxel_json(const Volume& volume, const std::vector<int>& ijk,
                     nlohmann::ordered_json& info) {
   const int i = ijk[0], j = ijk[1], k = ijk[2];
   if (!volume.contains_index(i, j, k))
-    throw std::invalid_argument(
-        volume.source + ": voxel (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-        std::to_string(k) + ") is outside the volume of " + std::to_string(volume.size[0]) +
-        " x " + std::to_string(volume.size[1]) + " x " + std::to_string(volume.size[2]) +
-        " voxels (indices start at 0)");
+    throw std::invalid_argument(volume.source + ": voxel (" + std::to_string(i) + ", " +
+                                std::to_string(j) + ", " + std::to_string(k) +
+                                ") is outside the volume of " + std::to_string(volume.size[0]) +
+                                " x " + std::to_string(volume.size[1]) + " x " +
+                                std::to_string(volume.size[2]) + " voxels (indices start at 0)");
   info["voxel"] = ijk;
   info["lps"] = vector_array(volume.lps_of_voxel(Eigen::Vector3d(i, j, k)));
   info["value"] = volume.at(i, j, k);

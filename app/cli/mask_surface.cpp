@@ -55,13 +55,15 @@ vtkSmartPointer<vtkImageData> mask_image(const BinaryMask& mask, const Eigen::Ve
   return image;
 }
 
-Mesh to_mesh(vtkPolyData* surface, const Eigen::Matrix3d& direction, const Eigen::Vector3d& origin) {
+Mesh to_mesh(vtkPolyData* surface, const Eigen::Matrix3d& direction,
+             const Eigen::Vector3d& origin) {
   Mesh mesh;
   mesh.vertices.resize(surface->GetNumberOfPoints(), 3);
   for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p) {
     double xyz[3];
     surface->GetPoint(p, xyz);
-    mesh.vertices.row(p) = (origin + direction * Eigen::Vector3d(xyz[0], xyz[1], xyz[2])).transpose();
+    mesh.vertices.row(p) =
+        (origin + direction * Eigen::Vector3d(xyz[0], xyz[1], xyz[2])).transpose();
   }
   vtkCellArray* polys = surface->GetPolys();
   mesh.triangles.resize(polys->GetNumberOfCells(), 3);
@@ -88,7 +90,8 @@ Mesh mask_surface(const BinaryMask& input, const MaskSurfaceOptions& options) {
   const int pad = 2 + static_cast<int>(std::ceil(3 * options.smoothing_mm / spacing.minCoeff()));
   smooth->SetInputData(mask_image(mask, spacing, pad));
   smooth->SetDimensionality(3);
-  smooth->SetStandardDeviations(options.smoothing_mm / spacing.x(), options.smoothing_mm / spacing.y(),
+  smooth->SetStandardDeviations(options.smoothing_mm / spacing.x(),
+                                options.smoothing_mm / spacing.y(),
                                 options.smoothing_mm / spacing.z());
   smooth->SetRadiusFactors(3, 3, 3);
 
@@ -142,15 +145,17 @@ Mesh mask_surface(const BinaryMask& input, const MaskSurfaceOptions& options) {
   const Mesh relaxed = to_mesh(relax->GetOutput(), direction, origin);
   const int vertex_count = options.target_vertices > 0 ? options.target_vertices
                                                        : static_cast<int>(relaxed.vertices.rows());
-  Mesh mesh = remesh_isotropic(
-      relaxed.vertices, relaxed.triangles,
-      edge_length_for_vertex_count(surface_area(relaxed.vertices, relaxed.triangles), vertex_count));
+  Mesh mesh =
+      remesh_isotropic(relaxed.vertices, relaxed.triangles,
+                       edge_length_for_vertex_count(
+                           surface_area(relaxed.vertices, relaxed.triangles), vertex_count));
   if (enclosed_volume(mesh.vertices, mesh.triangles) < 0) {
     mesh.triangles.col(1).swap(mesh.triangles.col(2));
   }
   const SurfaceTopology topology = analyze_surface(mesh.vertices, mesh.triangles);
   if (!topology.closed_manifold() || topology.components != 1) {
-    throw std::runtime_error("the iso-surface is not one closed manifold shell: " + topology.describe());
+    throw std::runtime_error("the iso-surface is not one closed manifold shell: " +
+                             topology.describe());
   }
   return mesh;
 }

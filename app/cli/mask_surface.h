@@ -7,9 +7,9 @@
 namespace pf {
 
 struct MaskSurfaceOptions {
-  double smoothing_mm = 2.0;    // Gaussian sigma applied to the mask before iso-surfacing
-  double resample_mm = 2.0;     // grid spacing of the iso-surface
-  int target_vertices = 3000;   // decimate to about this many vertices (0: keep all)
+  double smoothing_mm = 2.0;   // Gaussian sigma applied to the mask before iso-surfacing
+  double resample_mm = 2.0;    // grid spacing of the iso-surface
+  int target_vertices = 3000;  // decimate to about this many vertices (0: keep all)
 };
 
 // The boundary of the mask's largest component with its cavities filled, in LPS mm, as one

@@ -14,8 +14,8 @@ std::vector<std::string> prepare_output_files(const std::string& dir,
   std::error_code error;
   fs::create_directories(dir, error);
   if (error || !fs::is_directory(dir)) {
-    throw FileError(dir, "cannot create the output folder" +
-                             (error ? ": " + error.message() : std::string()));
+    throw FileError(
+        dir, "cannot create the output folder" + (error ? ": " + error.message() : std::string()));
   }
   std::vector<std::string> paths;
   for (const char* name : names) {

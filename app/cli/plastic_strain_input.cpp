@@ -52,8 +52,10 @@ Vector6d parse_plastic_strain(const std::string& text, const std::string& option
     values.push_back(value);
   }
   if (values.size() != 6) {
-    throw std::invalid_argument(option + ": expected 6 numbers s1..s6 of Fp = [s1 s2 s3; s2 s4 "
-                                "s5; s3 s5 s6], got " + std::to_string(values.size()));
+    throw std::invalid_argument(option +
+                                ": expected 6 numbers s1..s6 of Fp = [s1 s2 s3; s2 s4 "
+                                "s5; s3 s5 s6], got " +
+                                std::to_string(values.size()));
   }
   const Vector6d s = Eigen::Map<const Vector6d>(values.data());
   const double stretch = smallest_principal_stretch(s);
@@ -96,8 +98,8 @@ Eigen::VectorXd read_plastic_strain_field(const std::string& path, const Tetrahe
   if (!bad.empty()) {
     throw FileError(path, "the plastic strain Fp of " + std::to_string(bad.size()) +
                               " tets is not finite and positive definite (first: tet " +
-                              std::to_string(bad.front()) + ", s = " +
-                              format_strain(rows.row(bad.front()).transpose()) + ")");
+                              std::to_string(bad.front()) +
+                              ", s = " + format_strain(rows.row(bad.front()).transpose()) + ")");
   }
   return s;
 }

@@ -66,17 +66,20 @@ StableNeoHookean material_of(const SimulateArgs& args) {
 // result files behind.
 void check_arguments(const SimulateArgs& args) {
   if (args.fp.empty() == args.fp_field.empty()) {
-    throw std::invalid_argument("simulate: give the plastic strain with exactly one of --fp "
-                                "\"s1 s2 s3 s4 s5 s6\" and --fp-field FILE.vtu");
+    throw std::invalid_argument(
+        "simulate: give the plastic strain with exactly one of --fp "
+        "\"s1 s2 s3 s4 s5 s6\" and --fp-field FILE.vtu");
   }
   if (args.attachments.empty() && !args.pin_rigid) {
-    throw std::invalid_argument("simulate: without --attachments the object is free and its "
-                                "rigid motion is undetermined; give --attachments FILE.csv or "
-                                "--pin-rigid");
+    throw std::invalid_argument(
+        "simulate: without --attachments the object is free and its "
+        "rigid motion is undetermined; give --attachments FILE.csv or "
+        "--pin-rigid");
   }
   if (!args.attachments.empty() && args.pin_rigid) {
-    throw std::invalid_argument("simulate: --pin-rigid is for an object without attachments; "
-                                "the attachments already hold it");
+    throw std::invalid_argument(
+        "simulate: --pin-rigid is for an object without attachments; "
+        "the attachments already hold it");
   }
   if (args.stiffness_given && !(args.stiffness > 0.0)) {
     throw std::invalid_argument("simulate: --stiffness must be > 0");
@@ -95,8 +98,9 @@ OutputFiles prepare_output_dir(const std::string& dir) {
 std::vector<MarkerPair> read_attachments(const std::string& path) {
   std::vector<MarkerPair> pairs = read_pair_csv(path);
   if (pairs.empty()) {
-    throw FileError(path, "no attachments in the file: the object would be free (use "
-                          "--pin-rigid for that)");
+    throw FileError(path,
+                    "no attachments in the file: the object would be free (use "
+                    "--pin-rigid for that)");
   }
   return pairs;
 }
@@ -149,8 +153,7 @@ EquilibriumResult solve_reporting_progress(const ElasticModel& model,
     if (total.converged || !moved) return total;
     if (total.iterations >= max_iterations) {
       total.reason = "iteration cap of " + std::to_string(max_iterations) +
-                     " reached with relative residual " +
-                     std::to_string(total.relative_residual());
+                     " reached with relative residual " + std::to_string(total.relative_residual());
       return total;
     }
   }
@@ -174,10 +177,9 @@ AttachmentErrors attachment_errors(const std::vector<AttachmentSpring>& springs,
   return errors;
 }
 
-nlohmann::ordered_json report_json(const SimulateArgs& args, const Mesh& tet_mesh,
-                                   double stiffness, const EquilibriumResult& result,
-                                   double min_dihedral_before, double min_dihedral_after,
-                                   const AttachmentErrors& errors) {
+nlohmann::ordered_json report_json(const SimulateArgs& args, const Mesh& tet_mesh, double stiffness,
+                                   const EquilibriumResult& result, double min_dihedral_before,
+                                   double min_dihedral_after, const AttachmentErrors& errors) {
   nlohmann::ordered_json report = {
       {"template", args.template_path},
       {"plastic_strain", args.fp.empty() ? nlohmann::ordered_json{{"field", args.fp_field}}
@@ -233,9 +235,8 @@ void run_simulate(const SimulateArgs& args) {
   const Mesh tet_mesh = load_template_tet_mesh(args.template_path, args.mesh_options, std::cerr);
   const int tets = static_cast<int>(tet_mesh.tets.rows());
   const Eigen::VectorXd s =
-      args.fp.empty()
-          ? read_plastic_strain_field(args.fp_field, tet_mesh.tets, args.template_path)
-          : uniform_plastic_strains(tets, plastic_strain_matrix(uniform));
+      args.fp.empty() ? read_plastic_strain_field(args.fp_field, tet_mesh.tets, args.template_path)
+                      : uniform_plastic_strains(tets, plastic_strain_matrix(uniform));
   const ElasticModel model(tet_mesh.vertices, tet_mesh.tets, material, args.template_path);
   std::vector<AttachmentSpring> springs =
       attachment_springs(pairs, tet_mesh, stiffness, args.attachments);
@@ -245,9 +246,8 @@ void run_simulate(const SimulateArgs& args) {
 
   std::cerr << "simulate: " << tets << " tets, " << tet_mesh.vertices.rows() << " vertices, "
             << springs.size() << " attachments\n";
-  const EquilibriumResult result =
-      solve_reporting_progress(model, springs, std::move(pinned), s, args.max_iterations,
-                               std::cerr);
+  const EquilibriumResult result = solve_reporting_progress(model, springs, std::move(pinned), s,
+                                                            args.max_iterations, std::cerr);
 
   const double min_dihedral_before =
       tet_quality(tet_mesh.vertices, tet_mesh.tets).min_dihedral_degrees;
@@ -257,9 +257,8 @@ void run_simulate(const SimulateArgs& args) {
 
   write_mesh(files.mesh, deformed_tet_mesh(tet_mesh, equilibrium, s));
   write_mesh(files.surface, template_surface(tet_mesh, equilibrium));
-  const nlohmann::ordered_json report = report_json(args, tet_mesh, stiffness, result,
-                                                    min_dihedral_before, min_dihedral_after,
-                                                    errors);
+  const nlohmann::ordered_json report = report_json(
+      args, tet_mesh, stiffness, result, min_dihedral_before, min_dihedral_after, errors);
   write_file_atomically(files.report, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
 
   std::cout << files.mesh << ": " << tets << " tets, " << result.iterations << " Newton "
@@ -301,8 +300,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output_dir,
                   "Folder for result.vtu, result.obj and report.json (created if needed)")
       ->required();
-  const CLI::Option* stiffness = cmd->add_option("--stiffness", args->stiffness,
-                  "Spring stiffness per attachment (energy/mm^2; default 10 x Young's modulus)");
+  const CLI::Option* stiffness = cmd->add_option(
+      "--stiffness", args->stiffness,
+      "Spring stiffness per attachment (energy/mm^2; default 10 x Young's modulus)");
   cmd->add_option("--youngs", args->youngs_modulus, "Young's modulus")->capture_default_str();
   cmd->add_option("--poisson", args->poisson_ratio, "Poisson's ratio")->capture_default_str();
   cmd->add_option("--max-iterations", args->max_iterations, "Newton iteration cap")

@@ -41,12 +41,13 @@ Volume sum_of_volumes(const std::vector<std::string>& paths) {
 // Moves and uniformly scales the surface so that the solid it bounds (`own`) gets the centroid
 // and the volume of `target`: a first placement of a template over a patient's organ.
 void match_centroid_and_volume(Mesh& mesh, const BinaryMask& own, const BinaryMask& target) {
-  const double scale = std::cbrt((target.count() * target.voxel_volume()) /
-                                 (own.count() * own.voxel_volume()));
+  const double scale =
+      std::cbrt((target.count() * target.voxel_volume()) / (own.count() * own.voxel_volume()));
   const Eigen::RowVector3d from = own.centroid_lps().transpose();
   const Eigen::RowVector3d to = target.centroid_lps().transpose();
   mesh.vertices = ((mesh.vertices.rowwise() - from) * scale).rowwise() + to;
-  std::cout << "aligned: scale " << scale << ", centroid moved by " << (to - from).norm() << " mm\n";
+  std::cout << "aligned: scale " << scale << ", centroid moved by " << (to - from).norm()
+            << " mm\n";
 }
 
 void run_surface(const SurfaceArgs& args) {
@@ -54,8 +55,8 @@ void run_surface(const SurfaceArgs& args) {
   const BinaryMask mask = threshold_above(sum, args.threshold);
   Mesh mesh = mask_surface(mask, args.surface);
   if (!args.align_to.empty()) {
-    const BinaryMask target = fill_cavities(largest_component(
-        threshold_above(read_volume(args.align_to), args.align_threshold)));
+    const BinaryMask target = fill_cavities(
+        largest_component(threshold_above(read_volume(args.align_to), args.align_threshold)));
     match_centroid_and_volume(mesh, fill_cavities(largest_component(mask)), target);
   }
   write_mesh(args.output, mesh);
@@ -88,7 +89,8 @@ void add_surface_command(CLI::App& app) {
   cmd->add_option("--align-to", args->align_to,
                   "A mask of the patient's organ: match its centroid and volume")
       ->check(CLI::ExistingPath);
-  cmd->add_option("--align-threshold", args->align_threshold, "Inside the --align-to mask above this")
+  cmd->add_option("--align-threshold", args->align_threshold,
+                  "Inside the --align-to mask above this")
       ->capture_default_str();
   cmd->callback([args] { run_surface(*args); });
 }

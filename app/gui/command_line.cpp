@@ -25,13 +25,15 @@ GuiArguments parse_gui_arguments(const QStringList& arguments) {
     switch (file_kind(path)) {
       case FileKind::Volume:
         if (!result.volume.isEmpty() || !result.meshes.isEmpty()) {
-          result.error = QString("%1: only one scan can be opened, and it comes before the meshes")
-                             .arg(path);
+          result.error =
+              QString("%1: only one scan can be opened, and it comes before the meshes").arg(path);
           return result;
         }
         result.volume = path;
         break;
-      case FileKind::Mesh: result.meshes << path; break;
+      case FileKind::Mesh:
+        result.meshes << path;
+        break;
       case FileKind::Unknown:
         result.error = QString("%1: not a scan (.nii, .nii.gz, DICOM) or a mesh file").arg(path);
         return result;

@@ -7,9 +7,9 @@ namespace pf {
 
 struct GuiArguments {
   bool demo = false;
-  QString volume;       // empty: none
+  QString volume;  // empty: none
   QStringList meshes;
-  QString error;        // non-empty: a message for the user, the arguments are unusable
+  QString error;  // non-empty: a message for the user, the arguments are unusable
 };
 
 // `arguments` as QCoreApplication::arguments() gives them (program name first).

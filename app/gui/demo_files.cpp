@@ -12,8 +12,8 @@ QStringList demo_folder_candidates(const QString& application_dir) {
   const QString source = QStringLiteral(PLASTICFIT_SOURCE_DEMO_DIR);
   const QString build_tree = QDir::cleanPath(QStringLiteral(PLASTICFIT_BINARY_DIR));
   const bool in_build_tree = QDir::cleanPath(application_dir).startsWith(build_tree);
-  QStringList candidates = in_build_tree ? QStringList{source} + installed
-                                         : installed + QStringList{source};
+  QStringList candidates =
+      in_build_tree ? QStringList{source} + installed : installed + QStringList{source};
   candidates.removeDuplicates();
   return candidates;
 }

@@ -86,9 +86,12 @@ bool MainWindow::openMesh(const QString& path) {
 
 bool MainWindow::openPath(const QString& path) {
   switch (file_kind(path)) {
-    case FileKind::Volume: return openVolume(path);
-    case FileKind::Mesh: return openMesh(path);
-    case FileKind::Unknown: break;
+    case FileKind::Volume:
+      return openVolume(path);
+    case FileKind::Mesh:
+      return openMesh(path);
+    case FileKind::Unknown:
+      break;
   }
   reportError(QString("%1: not a scan (.nii, .nii.gz, DICOM) or a mesh file").arg(path));
   return false;
@@ -97,10 +100,10 @@ bool MainWindow::openPath(const QString& path) {
 bool MainWindow::openDemo() {
   const DemoFiles demo = find_demo_files(QCoreApplication::applicationDirPath());
   if (demo.scan.isEmpty()) {
-    reportError(QString("The demo files (%1, %2) were not found in any of:\n%3")
-                    .arg(demo_scan_name, demo_mesh_name,
-                         demo_folder_candidates(QCoreApplication::applicationDirPath())
-                             .join('\n')));
+    reportError(
+        QString("The demo files (%1, %2) were not found in any of:\n%3")
+            .arg(demo_scan_name, demo_mesh_name,
+                 demo_folder_candidates(QCoreApplication::applicationDirPath()).join('\n')));
     return false;
   }
   scene_->removeAllMeshes();
@@ -120,8 +123,8 @@ void MainWindow::chooseDicomFolder() {
     const BusyCursor busy;
     series = list_dicom_series(folder.toStdString());
   } catch (const std::exception& error) {
-    reportError(QString("Could not open the DICOM folder.\n%1")
-                    .arg(QString::fromStdString(error.what())));
+    reportError(
+        QString("Could not open the DICOM folder.\n%1").arg(QString::fromStdString(error.what())));
     return;
   }
   QString uid;

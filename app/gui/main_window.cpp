@@ -139,9 +139,8 @@ void MainWindow::reportError(const QString& text) {
 void MainWindow::reportWarnings(const QString& path, const QStringList& warnings) {
   for (const QString& warning : warnings) appendMessage(path + ": " + warning);
   if (!warnings.isEmpty())
-    statusBar()->showMessage(QString("%1 warning(s) while reading %2: see Messages")
-                                 .arg(warnings.size())
-                                 .arg(path));
+    statusBar()->showMessage(
+        QString("%1 warning(s) while reading %2: see Messages").arg(warnings.size()).arg(path));
 }
 
 }  // namespace pf

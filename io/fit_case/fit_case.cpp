@@ -23,9 +23,14 @@ using json = nlohmann::ordered_json;
 
 constexpr std::array<const char*, 4> kTemplateNames = {"template.obj", "template.stl",
                                                        "template.ply", "template.vtu"};
-constexpr std::array<const char*, 8> kCaseKeys = {
-    "template", "landmarks", "icp", "attachments", "markers", "settings",
-    "high_resolution_surface", "resume_from"};
+constexpr std::array<const char*, 8> kCaseKeys = {"template",
+                                                  "landmarks",
+                                                  "icp",
+                                                  "attachments",
+                                                  "markers",
+                                                  "settings",
+                                                  "high_resolution_surface",
+                                                  "resume_from"};
 
 bool ends_with(const std::string& path, const std::string& suffix) {
   std::string lower = path;
@@ -69,12 +74,13 @@ FitCase read_case_folder(const std::string& folder) {
     if (is_file(dir / name)) templates.push_back((dir / name).string());
   }
   if (templates.empty()) {
-    throw FileError(folder, "no template: the case folder needs template.obj, template.stl, "
-                            "template.ply or template.vtu");
+    throw FileError(folder,
+                    "no template: the case folder needs template.obj, template.stl, "
+                    "template.ply or template.vtu");
   }
   if (templates.size() > 1) {
-    throw FileError(folder, "several templates (" + templates[0] + ", " + templates[1] +
-                                "): keep one");
+    throw FileError(folder,
+                    "several templates (" + templates[0] + ", " + templates[1] + "): keep one");
   }
   fit_case.template_path = templates.front();
   if (is_file(dir / "landmarks.csv")) {
@@ -178,8 +184,9 @@ FitCase read_case_file(const std::string& path) {
     } else if (key == "markers") {
       for (const std::string& f : file.existing_files(value, key)) {
         if (!ends_with(f, ".mrk.json")) {
-          throw FileError(f, "'markers' takes .mrk.json files; name CSVs under 'landmarks', "
-                             "'icp' or 'attachments'");
+          throw FileError(f,
+                          "'markers' takes .mrk.json files; name CSVs under 'landmarks', "
+                          "'icp' or 'attachments'");
         }
         append(fit_case.markers, read_markups_json(f));
       }
@@ -203,8 +210,9 @@ FitCase read_fit_case(const std::string& path) {
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) {
-    throw FileError(path, "no such case: expected a folder holding template.obj and marker "
-                          "files, or a JSON case file");
+    throw FileError(path,
+                    "no such case: expected a folder holding template.obj and marker "
+                    "files, or a JSON case file");
   }
   FitCase fit_case = fs::is_directory(status) ? read_case_folder(path) : read_case_file(path);
   if (fit_case.markers.empty()) {

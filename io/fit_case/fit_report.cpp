@@ -100,18 +100,17 @@ std::string fit_report_json(const FitRun& run) {
   report["tet_quality"] = {{"before", quality_json(tet_quality(tets.vertices, tets.tets))},
                            {"after", quality_json(tet_quality(after, tets.tets))}};
   report["errors"] = {
-      {"landmarks", kind_summary(result.before, result.after, &MarkerErrors::landmarks,
-                                 input.landmarks.size())},
-      {"icp", kind_summary(result.before, result.after, &MarkerErrors::icp,
-                           input.icp_targets.size())},
+      {"landmarks",
+       kind_summary(result.before, result.after, &MarkerErrors::landmarks, input.landmarks.size())},
+      {"icp",
+       kind_summary(result.before, result.after, &MarkerErrors::icp, input.icp_targets.size())},
       {"attachments", kind_summary(result.before, result.after, &MarkerErrors::attachments,
                                    input.attachments.size())}};
-  report["markers"] = {
-      {"landmarks",
-       pair_residuals(input.landmarks, result.before.landmarks, result.after.landmarks)},
-      {"icp", icp_residuals(input, result.before.icp, result.after.icp)},
-      {"attachments",
-       pair_residuals(input.attachments, result.before.attachments, result.after.attachments)}};
+  report["markers"] = {{"landmarks", pair_residuals(input.landmarks, result.before.landmarks,
+                                                    result.after.landmarks)},
+                       {"icp", icp_residuals(input, result.before.icp, result.after.icp)},
+                       {"attachments", pair_residuals(input.attachments, result.before.attachments,
+                                                      result.after.attachments)}};
   if (run.high_resolution_surface) {
     const CarriedSurface& surface = *run.high_resolution_surface;
     report["high_resolution_surface"] = {{"path", surface.path},

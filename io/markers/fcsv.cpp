@@ -17,8 +17,8 @@ namespace pf {
 namespace {
 
 const std::vector<std::string> kSlicer4Columns = {
-    "id", "x", "y", "z", "ow", "ox", "oy", "oz", "vis", "sel", "lock", "label", "desc",
-    "associatednodeid"};
+    "id", "x",   "y",   "z",    "ow",    "ox",   "oy",
+    "oz", "vis", "sel", "lock", "label", "desc", "associatednodeid"};
 const std::vector<std::string> kSlicer3Columns = {"label", "x", "y", "z", "sel", "vis"};
 
 std::string at_line(int line, const std::string& problem) {
@@ -37,11 +37,12 @@ bool is_ras(const std::string& value, const std::string& path, int line) {
   if (system == "0" || system == "ras") return true;
   if (system == "1" || system == "lps") return false;
   if (system == "2" || system == "ijk") {
-    throw FileError(path, at_line(line, "the points are in IJK voxel indices, which cannot be "
-                                        "converted without their volume; save them in LPS"));
+    throw FileError(path, at_line(line,
+                                  "the points are in IJK voxel indices, which cannot be "
+                                  "converted without their volume; save them in LPS"));
   }
-  throw FileError(path, at_line(line, "unknown coordinate system '" + value +
-                                          "' (expected RAS, LPS, 0 or 1)"));
+  throw FileError(
+      path, at_line(line, "unknown coordinate system '" + value + "' (expected RAS, LPS, 0 or 1)"));
 }
 
 std::vector<std::string> column_names(const std::string& value) {
@@ -109,10 +110,10 @@ std::vector<MarkerPoint> read_fcsv(const std::string& path) {
   std::vector<MarkerPoint> points;
   for (const csv::Record& row : text.records) {
     if (row.fields.size() != header.columns.size()) {
-      throw FileError(path, at_line(row.line, std::to_string(row.fields.size()) + " fields, but " +
-                                                  header.columns_origin + " has " +
-                                                  std::to_string(header.columns.size()) +
-                                                  " columns"));
+      throw FileError(path,
+                      at_line(row.line, std::to_string(row.fields.size()) + " fields, but " +
+                                            header.columns_origin + " has " +
+                                            std::to_string(header.columns.size()) + " columns"));
     }
     MarkerPoint point;
     for (int axis = 0; axis < 3; ++axis) {

@@ -52,9 +52,9 @@ Table read_table(const std::string& path, const std::vector<Names>& coordinates)
     const bool known = name == "label" || name == "locked" ||
                        std::find(required.begin(), required.end(), name) != required.end();
     if (!known) {
-      throw FileError(path, at_line(header.line, "unknown column '" + header.fields[k] +
-                                                     "'; the header row must name the columns " +
-                                                     layout));
+      throw FileError(
+          path, at_line(header.line, "unknown column '" + header.fields[k] +
+                                         "'; the header row must name the columns " + layout));
     }
     if (!table.column.emplace(name, k).second) {
       throw FileError(path, at_line(header.line, "column '" + name + "' appears twice"));
@@ -69,10 +69,10 @@ Table read_table(const std::string& path, const std::vector<Names>& coordinates)
   for (std::size_t r = 1; r < text.records.size(); ++r) {
     const csv::Record& row = text.records[r];
     if (row.fields.size() != header.fields.size()) {
-      throw FileError(path, at_line(row.line, std::to_string(row.fields.size()) +
-                                                  " fields, but the header row has " +
-                                                  std::to_string(header.fields.size()) +
-                                                  " columns"));
+      throw FileError(
+          path,
+          at_line(row.line, std::to_string(row.fields.size()) + " fields, but the header row has " +
+                                std::to_string(header.fields.size()) + " columns"));
     }
   }
   table.rows.assign(std::make_move_iterator(text.records.begin() + 1),
@@ -84,8 +84,8 @@ Eigen::Vector3d position(const Table& table, const csv::Record& row, const Names
                          const std::string& path) {
   Eigen::Vector3d p;
   for (int axis = 0; axis < 3; ++axis) {
-    p[axis] = csv::parse_number(row.fields[table.column.at(names[axis])], path, row.line,
-                                names[axis]);
+    p[axis] =
+        csv::parse_number(row.fields[table.column.at(names[axis])], path, row.line, names[axis]);
   }
   return p;
 }
@@ -127,8 +127,8 @@ std::vector<MarkerPoint> read_point_csv(const std::string& path) {
   const Table table = read_table(path, {kPoint});
   std::vector<MarkerPoint> points;
   for (const csv::Record& row : table.rows) {
-    points.push_back({label(table, row), position(table, row, kPoint, path),
-                      locked(table, row, path)});
+    points.push_back(
+        {label(table, row), position(table, row, kPoint, path), locked(table, row, path)});
   }
   return points;
 }

@@ -178,8 +178,9 @@ PointList read_point_list(const json& markup, Kind kind, const std::string& wher
     if (string_member(point, "positionStatus", "defined", at, path) == "undefined") {
       const std::string problem = at + " is not placed (positionStatus \"undefined\")";
       if (kind != Kind::icp) {
-        throw FileError(path, problem + "; pair lists are matched by order, so place it or "
-                                        "delete it from both lists");
+        throw FileError(path, problem +
+                                  "; pair lists are matched by order, so place it or "
+                                  "delete it from both lists");
       }
       warnings.push_back(problem + "; skipped");
       continue;
@@ -239,17 +240,17 @@ std::vector<MarkerPair> matched_pairs(const std::vector<PointList>& lists, Kind 
 
 ordered_json control_point(std::size_t index, const MarkerPoint& point) {
   const Eigen::Vector3d& p = point.position;
-  return ordered_json{{"id", std::to_string(index + 1)},
-                      {"label", point.label},
-                      {"description", ""},
-                      {"associatedNodeID", ""},
-                      {"position", ordered_json::array({p.x(), p.y(), p.z()})},
-                      {"orientation", ordered_json::array({1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
-                                                           0.0, 1.0})},
-                      {"selected", true},
-                      {"locked", point.locked},
-                      {"visibility", true},
-                      {"positionStatus", "defined"}};
+  return ordered_json{
+      {"id", std::to_string(index + 1)},
+      {"label", point.label},
+      {"description", ""},
+      {"associatedNodeID", ""},
+      {"position", ordered_json::array({p.x(), p.y(), p.z()})},
+      {"orientation", ordered_json::array({1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0})},
+      {"selected", true},
+      {"locked", point.locked},
+      {"visibility", true},
+      {"positionStatus", "defined"}};
 }
 
 ordered_json point_list(Kind kind, const std::vector<MarkerPoint>& points) {
@@ -319,8 +320,8 @@ MarkerSet read_markups_json(const std::string& path, std::vector<std::string>& w
       markers.icp.insert(markers.icp.end(), list.points.begin(), list.points.end());
     }
   }
-  markers.landmarks = matched_pairs(lists, Kind::landmark_template, Kind::landmark_scan,
-                                    "landmark", path, warnings);
+  markers.landmarks = matched_pairs(lists, Kind::landmark_template, Kind::landmark_scan, "landmark",
+                                    path, warnings);
   markers.attachments = matched_pairs(lists, Kind::attachment_template, Kind::attachment_target,
                                       "attachment", path, warnings);
   return markers;

@@ -22,9 +22,9 @@ struct MeshFormat {
 
 using namespace mesh_formats;
 constexpr MeshFormat kFormats[] = {
-    {".obj", read_obj, write_obj},       {".stl", read_stl, write_stl},
-    {".ply", read_ply, write_ply},       {".vtk", read_vtk_legacy, write_vtk_legacy},
-    {".vtp", read_vtp, write_vtp},       {".vtu", read_vtu, write_vtu},
+    {".obj", read_obj, write_obj},        {".stl", read_stl, write_stl},
+    {".ply", read_ply, write_ply},        {".vtk", read_vtk_legacy, write_vtk_legacy},
+    {".vtp", read_vtp, write_vtp},        {".vtu", read_vtu, write_vtu},
     {".node", read_tetgen, write_tetgen}, {".ele", read_tetgen, write_tetgen},
     {".veg", read_veg, write_veg},
 };

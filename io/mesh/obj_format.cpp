@@ -18,10 +18,11 @@ namespace {
 
 // Statements that carry nothing a Mesh holds.
 const std::set<std::string_view> kIgnoredStatements = {
-    "vn", "vp", "g", "o", "s", "mtllib", "usemtl", "l", "p", "cstype", "deg", "bmat", "step",
-    "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "mg", "bevel",
-    "c_interp", "d_interp", "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech",
-    "stech"};
+    "vn",     "vp",     "g",          "o",         "s",        "mtllib",   "usemtl",
+    "l",      "p",      "cstype",     "deg",       "bmat",     "step",     "curv",
+    "curv2",  "surf",   "parm",       "trim",      "hole",     "scrv",     "sp",
+    "end",    "con",    "mg",         "bevel",     "c_interp", "d_interp", "lod",
+    "maplib", "usemap", "shadow_obj", "trace_obj", "ctech",    "stech"};
 
 struct ObjContent {
   std::vector<std::array<double, 3>> vertices;
@@ -54,14 +55,14 @@ void read_face(const TextLines& lines, ObjContent& obj) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string_view corner = lines[i];
     const std::size_t slash = corner.find('/');
-    corners.push_back(resolve_index(lines, corner.substr(0, slash), obj.vertices.size(), "vertex",
-                                    "vertices"));
+    corners.push_back(
+        resolve_index(lines, corner.substr(0, slash), obj.vertices.size(), "vertex", "vertices"));
     if (slash == std::string_view::npos) continue;
     const std::string_view rest = corner.substr(slash + 1);
     const std::string_view uv = rest.substr(0, rest.find('/'));
     if (!uv.empty()) {
-      uv_corners.push_back(resolve_index(lines, uv, obj.uvs.size(), "texture coordinate",
-                                         "texture coordinates"));
+      uv_corners.push_back(
+          resolve_index(lines, uv, obj.uvs.size(), "texture coordinate", "texture coordinates"));
     }
   }
   const bool has_uvs = uv_corners.size() == corners.size();

@@ -32,10 +32,9 @@ struct PlyHeader {
 
 std::size_t type_size(const TextLines& lines, std::string_view type) {
   static const std::map<std::string_view, std::size_t> sizes = {
-      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},
-      {"ushort", 2}, {"int16", 2},  {"uint16", 2},  {"int", 4},     {"uint", 4},
-      {"int32", 4},  {"uint32", 4}, {"float", 4},   {"float32", 4}, {"double", 8},
-      {"float64", 8}};
+      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto found = sizes.find(type);
   if (found == sizes.end()) lines.fail("unknown PLY type '" + std::string(type) + "'");
   return found->second;
@@ -104,8 +103,10 @@ void check_binary_body(const std::string& path, const std::string& data, const P
       for (const PlyProperty& property : element.properties) {
         std::uint64_t items = 1;
         if (property.count_size > 0) {
-          if (position + property.count_size > data.size()) position = data.size() + 1;
-          else items = read_unsigned(data.data() + position, property.count_size, big_endian);
+          if (position + property.count_size > data.size())
+            position = data.size() + 1;
+          else
+            items = read_unsigned(data.data() + position, property.count_size, big_endian);
           position += property.count_size;
         }
         if (position > data.size() || items > (data.size() - position) / property.size) {

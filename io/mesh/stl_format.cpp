@@ -98,7 +98,8 @@ Mesh read_ascii_stl(const std::string& path, const std::string& text) {
       loop.push_back({lines.number(1), lines.number(2), lines.number(3)});
     } else if (keyword == "endloop") {
       if (loop.size() != 3) {
-        lines.fail("a facet has " + std::to_string(loop.size()) + " vertices; STL facets are "
+        lines.fail("a facet has " + std::to_string(loop.size()) +
+                   " vertices; STL facets are "
                    "triangles");
       }
       merger.add_triangle({loop[0], loop[1], loop[2]});

@@ -61,8 +61,8 @@ Tetrahedra read_elements(const std::string& path, const Nodes& nodes) {
   const long count = lines.integer(0);
   if (count <= 0) lines.fail("the header announces " + std::to_string(count) + " tetrahedra");
   const long corners = lines.size() > 1 ? lines.integer(1) : 4;
-  if (corners != 4 && corners != 10) lines.fail("tetrahedra have 4 or 10 nodes, not " +
-                                                std::to_string(corners));
+  if (corners != 4 && corners != 10)
+    lines.fail("tetrahedra have 4 or 10 nodes, not " + std::to_string(corners));
   const long last_number = nodes.first_number + nodes.vertices.rows() - 1;
   Tetrahedra tets(count, 4);
   for (long t = 0; t < count; ++t) {

@@ -26,8 +26,8 @@ template <typename ReadRow>
 void read_numbered_rows(TextLines& lines, long count, const char* what, ReadRow read_row) {
   for (long row = 0; row < count; ++row) {
     if (!lines.next() || is_section(lines)) {
-      lines.fail("the section ends after " + std::to_string(row) + " of " +
-                 std::to_string(count) + " " + what);
+      lines.fail("the section ends after " + std::to_string(row) + " of " + std::to_string(count) +
+                 " " + what);
     }
     if (lines.integer(0) != row + 1) {
       lines.fail(std::string(what) + " are numbered 1, 2, ...; expected " +
@@ -73,8 +73,9 @@ Mesh read_veg(const std::string& path) {
   Mesh mesh;
   bool have_line = lines.next();
   while (have_line) {
-    if (!is_section(lines)) lines.fail("expected a section such as *VERTICES, found '" +
-                                       std::string(lines[0].substr(0, 40)) + "'");
+    if (!is_section(lines))
+      lines.fail("expected a section such as *VERTICES, found '" +
+                 std::string(lines[0].substr(0, 40)) + "'");
     const std::string_view section = lines[0];
     if (section == "*VERTICES") {
       read_vertices(lines, mesh);

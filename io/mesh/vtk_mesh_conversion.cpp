@@ -70,7 +70,7 @@ void add_space_tag(vtkDataSet& data) {
 
 // Numeric, named arrays, restricted to the given tuples (rows) in the given order.
 std::map<std::string, Eigen::MatrixXd> from_vtk_arrays(vtkFieldData& attributes,
-                                                      const std::vector<vtkIdType>& rows) {
+                                                       const std::vector<vtkIdType>& rows) {
   std::map<std::string, Eigen::MatrixXd> arrays;
   for (int a = 0; a < attributes.GetNumberOfArrays(); ++a) {
     vtkDataArray* array = attributes.GetArray(a);

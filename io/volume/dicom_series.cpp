@@ -113,10 +113,9 @@ TransferSyntaxInfo transfer_syntax_of(const std::string& path) {
 FileError pixel_data_error(const std::string& path, const std::string& itk_problem) {
   const TransferSyntaxInfo syntax = transfer_syntax_of(path);
   if (syntax.compressed)
-    return FileError(path, "cannot decode the pixel data in transfer syntax " +
-                               syntax.describe() +
-                               ": not supported by this build's GDCM, or corrupt (" +
-                               itk_problem + ")");
+    return FileError(path, "cannot decode the pixel data in transfer syntax " + syntax.describe() +
+                               ": not supported by this build's GDCM, or corrupt (" + itk_problem +
+                               ")");
   return FileError(path, "cannot read the pixel data (transfer syntax " + syntax.describe() +
                              "; truncated or corrupt file?): " + itk_problem);
 }
@@ -143,8 +142,7 @@ void check_pixel_data_complete(const std::string& path) {
   const std::uintmax_t file_bytes = fs::file_size(path, error);
   if (!error && file_bytes < needed)
     throw FileError(path, "truncated: its pixel data ends at byte " + std::to_string(needed) +
-                              " but the file ends after " + std::to_string(file_bytes) +
-                              " bytes");
+                              " but the file ends after " + std::to_string(file_bytes) + " bytes");
 }
 
 struct FolderSeries {
@@ -166,8 +164,8 @@ std::vector<FolderSeries> series_of_folder(const std::string& folder) {
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
     if (entry.is_regular_file(error)) files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
-  const TagTable tags(files, {kModality, kSeriesDescription, kSeriesInstanceUid, kSeriesNumber,
-                              kInstanceNumber});
+  const TagTable tags(
+      files, {kModality, kSeriesDescription, kSeriesInstanceUid, kSeriesNumber, kInstanceNumber});
   std::vector<FolderSeries> series;
   for (const std::string& file : files) {
     const std::string uid = tags.text(file, kSeriesInstanceUid);
@@ -193,10 +191,9 @@ std::vector<FolderSeries> series_of_folder(const std::string& folder) {
     const auto instance = [&](const std::string& file) {
       return std::atoi(tags.text(file, kInstanceNumber).c_str());
     };
-    std::stable_sort(s.files.begin(), s.files.end(),
-                     [&](const std::string& a, const std::string& b) {
-                       return instance(a) < instance(b);
-                     });
+    std::stable_sort(
+        s.files.begin(), s.files.end(),
+        [&](const std::string& a, const std::string& b) { return instance(a) < instance(b); });
   }
   std::sort(series.begin(), series.end(), [](const FolderSeries& a, const FolderSeries& b) {
     return a.info.number != b.info.number ? a.info.number < b.info.number : a.info.uid < b.info.uid;
@@ -211,8 +208,7 @@ std::string series_list(const std::vector<FolderSeries>& series) {
     text += s.info.uid + " (" +
             (s.info.description.empty() ? std::string("no description")
                                         : "\"" + s.info.description + "\"") +
-            ", " +
-            (s.info.modality.empty() ? std::string("no modality") : s.info.modality) + ", " +
+            ", " + (s.info.modality.empty() ? std::string("no modality") : s.info.modality) + ", " +
             std::to_string(s.info.files) + (s.info.files == 1 ? " file)" : " files)");
   }
   return text;
@@ -223,11 +219,10 @@ Volume read_slices(const std::string& folder, const std::vector<std::string>& fi
   try {
     volume = to_volume(itk_io::read_dicom_series(files));
   } catch (const itk_io::ItkReadError& e) {
-    throw pixel_data_error(files.front(), std::string("reading the series of ") + folder +
-                                              " failed: " + e.what());
+    throw pixel_data_error(files.front(),
+                           std::string("reading the series of ") + folder + " failed: " + e.what());
   }
-  for (const std::string& file : files)
-    check_pixel_data_complete(file);
+  for (const std::string& file : files) check_pixel_data_complete(file);
   return volume;
 }
 
@@ -275,9 +270,9 @@ Volume read_slice_stack(const std::string& folder, const std::vector<std::string
     warnings.push_back("the slices have no PixelSpacing: 1 mm pixels assumed");
   SliceStack stack;
   try {
-    stack = stack_slices(positions, Eigen::Vector3d(orientation[0], orientation[1], orientation[2]),
-                         Eigen::Vector3d(orientation[3], orientation[4], orientation[5]),
-                         spacing_ij);
+    stack =
+        stack_slices(positions, Eigen::Vector3d(orientation[0], orientation[1], orientation[2]),
+                     Eigen::Vector3d(orientation[3], orientation[4], orientation[5]), spacing_ij);
   } catch (const std::invalid_argument& e) {
     throw FileError(folder, e.what());
   }
@@ -335,7 +330,7 @@ Volume read_dicom_folder(const std::string& folder, const std::string& series_ui
                                   "; it holds: " + series_list(series));
   }
   Volume volume = chosen->files.size() == 1 ? read_dicom_file(chosen->files.front())
-                                             : read_slice_stack(folder, chosen->files);
+                                            : read_slice_stack(folder, chosen->files);
   volume.source = folder;
   return volume;
 }

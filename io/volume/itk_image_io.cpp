@@ -41,19 +41,32 @@ std::string component_type_name(itk::IOComponentEnum type) {
     return std::string(kind) + std::to_string(8 * bytes);
   };
   switch (type) {
-    case C::UCHAR: return "uint8";
-    case C::CHAR: return "int8";
-    case C::USHORT: return "uint16";
-    case C::SHORT: return "int16";
-    case C::UINT: return "uint32";
-    case C::INT: return "int32";
-    case C::ULONG: return sized("uint", sizeof(unsigned long));
-    case C::LONG: return sized("int", sizeof(long));
-    case C::ULONGLONG: return "uint64";
-    case C::LONGLONG: return "int64";
-    case C::FLOAT: return "float32";
-    case C::DOUBLE: return "float64";
-    default: return itk::ImageIOBase::GetComponentTypeAsString(type);
+    case C::UCHAR:
+      return "uint8";
+    case C::CHAR:
+      return "int8";
+    case C::USHORT:
+      return "uint16";
+    case C::SHORT:
+      return "int16";
+    case C::UINT:
+      return "uint32";
+    case C::INT:
+      return "int32";
+    case C::ULONG:
+      return sized("uint", sizeof(unsigned long));
+    case C::LONG:
+      return sized("int", sizeof(long));
+    case C::ULONGLONG:
+      return "uint64";
+    case C::LONGLONG:
+      return "int64";
+    case C::FLOAT:
+      return "float32";
+    case C::DOUBLE:
+      return "float64";
+    default:
+      return itk::ImageIOBase::GetComponentTypeAsString(type);
   }
 }
 
@@ -62,7 +75,8 @@ std::string component_type_name(itk::IOComponentEnum type) {
 std::string one_line(const std::string& description) {
   static const std::regex prefix(R"(ITK ERROR: \w+\(0x[0-9a-f]+\): )");
   std::string text = std::regex_replace(description, prefix, "");
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   const auto last = text.find_last_not_of(' ');
   return last == std::string::npos ? std::string() : text.substr(0, last + 1);
 }

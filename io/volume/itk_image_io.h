@@ -17,9 +17,9 @@ class ItkReadError : public std::runtime_error {
 
 struct Image {
   std::array<int, 3> size{0, 0, 0};
-  std::vector<float> voxels;  // i fastest
+  std::vector<float> voxels;              // i fastest
   std::array<double, 16> voxel_to_lps{};  // row-major, as ITK computed it
-  std::string stored_pixel_type;  // DICOM: as stored, before the rescale ITK applies
+  std::string stored_pixel_type;          // DICOM: as stored, before the rescale ITK applies
 };
 
 // NIfTI voxels (no stored_pixel_type), with NIfTI's scl_slope/scl_inter applied by ITK.

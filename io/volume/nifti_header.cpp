@@ -66,11 +66,16 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 
 const char* xform_code_name(int code) {
   switch (code) {
-    case 1: return "scanner";
-    case 2: return "aligned";
-    case 3: return "Talairach";
-    case 4: return "MNI 152";
-    default: return "unknown";
+    case 1:
+      return "scanner";
+    case 2:
+      return "aligned";
+    case 3:
+      return "Talairach";
+    case 4:
+      return "MNI 152";
+    default:
+      return "unknown";
   }
 }
 
@@ -116,8 +121,8 @@ Header parse_header(const unsigned char* bytes, std::size_t count, const std::st
     }
   }
   if (count < kNifti1HeaderBytes)
-    throw FileError(path, "file ends inside the NIfTI header (" + std::to_string(count) +
-                              " of 348 bytes)");
+    throw FileError(
+        path, "file ends inside the NIfTI header (" + std::to_string(count) + " of 348 bytes)");
   const FieldReader field(bytes, swap);
   Header header;
   header.big_endian = host_is_big_endian() != swap;
@@ -207,16 +212,26 @@ std::array<int, 3> volume_size(const Header& header, const std::string& path) {
 
 std::string pixel_type_name(const Header& header, const std::string& path) {
   switch (header.datatype) {
-    case 2: return "uint8";
-    case 4: return "int16";
-    case 8: return "int32";
-    case 16: return "float32";
-    case 64: return "float64";
-    case 256: return "int8";
-    case 512: return "uint16";
-    case 768: return "uint32";
-    case 1024: return "int64";
-    case 1280: return "uint64";
+    case 2:
+      return "uint8";
+    case 4:
+      return "int16";
+    case 8:
+      return "int32";
+    case 16:
+      return "float32";
+    case 64:
+      return "float64";
+    case 256:
+      return "int8";
+    case 512:
+      return "uint16";
+    case 768:
+      return "uint32";
+    case 1024:
+      return "int64";
+    case 1280:
+      return "uint64";
     default:
       throw FileError(path, "NIfTI datatype " + std::to_string(header.datatype) +
                                 " is not a scalar type (RGB, complex and bit images are not read)");
@@ -310,8 +325,9 @@ Geometry choose_voxel_to_lps(const Header& header, const std::string& path) {
                                  : "neither NIfTI transform is set (qform_code and sform_code "
                                    "are 0)") +
       ": the orientation and position of the scan are unknown; using the voxel size from "
-      "pixdim (" + format("%g x ", steps.x()) + format("%g x ", steps.y()) +
-      format("%g mm", steps.z()) + ") with the origin at voxel 0 and axes along R, A, S");
+      "pixdim (" +
+      format("%g x ", steps.x()) + format("%g x ", steps.y()) + format("%g mm", steps.z()) +
+      ") with the origin at voxel 0 and axes along R, A, S");
   return geometry;
 }
 

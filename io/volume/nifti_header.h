@@ -13,12 +13,12 @@ namespace pf::nifti {
 
 struct Header {
   bool big_endian = false;
-  bool analyze = false;              // no NIfTI magic: an ANALYZE 7.5 header (no transforms)
-  std::array<int, 8> dim{};          // dim[0] = number of dimensions, dim[1..] = sizes
+  bool analyze = false;      // no NIfTI magic: an ANALYZE 7.5 header (no transforms)
+  std::array<int, 8> dim{};  // dim[0] = number of dimensions, dim[1..] = sizes
   int datatype = 0;
   int bitpix = 0;
-  double vox_offset = 0.0;           // where the voxels start in a .nii
-  std::array<double, 8> pixdim{};    // pixdim[0] is qfac
+  double vox_offset = 0.0;         // where the voxels start in a .nii
+  std::array<double, 8> pixdim{};  // pixdim[0] is qfac
   double scl_slope = 0.0, scl_inter = 0.0;
   int qform_code = 0, sform_code = 0;
   Eigen::Vector3d quatern_bcd = Eigen::Vector3d::Zero();

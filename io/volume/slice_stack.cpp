@@ -66,8 +66,7 @@ SliceStack stack_slices(const std::vector<Eigen::Vector3d>& positions,
   if (count > 1) {
     stack.min_step_mm = std::numeric_limits<double>::infinity();
     for (std::size_t k = 1; k < count; ++k) {
-      const double step =
-          normal.dot(positions[stack.order[k]] - positions[stack.order[k - 1]]);
+      const double step = normal.dot(positions[stack.order[k]] - positions[stack.order[k - 1]]);
       stack.min_step_mm = std::min(stack.min_step_mm, step);
       stack.max_step_mm = std::max(stack.max_step_mm, step);
     }

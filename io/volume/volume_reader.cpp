@@ -58,8 +58,8 @@ Volume to_volume(itk_io::Image&& image) {
   Volume volume;
   volume.size = image.size;
   volume.voxels = std::move(image.voxels);
-  volume.voxel_to_lps = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(
-      image.voxel_to_lps.data());
+  volume.voxel_to_lps =
+      Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(image.voxel_to_lps.data());
   volume.pixel_type = std::move(image.stored_pixel_type);
   return volume;
 }

@@ -53,14 +53,16 @@ int main(int argc, char** argv) {
   const Eigen::VectorXd s = muscle_strain(mesh, 0.3);
   pf::EquilibriumResult base;
   const double cold = seconds_of([&] { base = solver.solve(s, rest); });
-  std::printf("cold equilibrium from the template: %.3f s, %d Newton iterations (%d projected, "
-              "%d indefinite exact Hessians), relative residual %.2e, %s\n",
-              cold, base.iterations, base.projected_iterations, base.rejected_exact_hessians,
-              base.relative_residual(), base.reason.c_str());
+  std::printf(
+      "cold equilibrium from the template: %.3f s, %d Newton iterations (%d projected, "
+      "%d indefinite exact Hessians), relative residual %.2e, %s\n",
+      cold, base.iterations, base.projected_iterations, base.rejected_exact_hessians,
+      base.relative_residual(), base.reason.c_str());
   if (!base.converged) return 1;
   const Eigen::VectorXd& x = base.x;
 
-  std::vector<double> assembly, projected_assembly, gradient, factorization, update, predicted_update;
+  std::vector<double> assembly, projected_assembly, gradient, factorization, update,
+      predicted_update;
   std::vector<int> update_iterations, predicted_iterations, rejected, predicted_rejected;
   pf::SparseMatrixd K = model.hessian_pattern();
   Eigen::CholmodSupernodalLLT<pf::SparseMatrixd, Eigen::Lower> cholesky;
@@ -84,8 +86,7 @@ int main(int argc, char** argv) {
     rejected.push_back(result.rejected_exact_hessians);
     // Gauss-Newton start: x + J ds with J = -K^-1 df/ds, K already factorized.
     predicted_update.push_back(seconds_of([&] {
-      const Eigen::VectorXd dx =
-          -cholesky.solve(model.gradient_plastic_derivative(x, s) * delta);
+      const Eigen::VectorXd dx = -cholesky.solve(model.gradient_plastic_derivative(x, s) * delta);
       result = solver.solve(changed, x + dx);
     }));
     if (!result.converged) std::printf("predicted update failed: %s\n", result.reason.c_str());
@@ -105,12 +106,14 @@ int main(int argc, char** argv) {
   std::printf("gradient assembly: %.3f s = %.2f us per tet\n", median(gradient),
               1e6 * median(gradient) / model.tet_count());
   std::printf("CHOLMOD supernodal factorization of K: %.3f s\n", factor);
-  std::printf("equilibrium update, warm start at the previous x: %.3f s = %.2f factorizations "
-              "(%d Newton iterations, %d indefinite exact Hessians)\n",
-              median(update), median(update) / factor, update_iterations.front(), rejected.front());
-  std::printf("equilibrium update, start at x + J ds: %.3f s = %.2f factorizations "
-              "(%d Newton iterations, %d indefinite exact Hessians)\n",
-              median(predicted_update), median(predicted_update) / factor,
-              predicted_iterations.front(), predicted_rejected.front());
+  std::printf(
+      "equilibrium update, warm start at the previous x: %.3f s = %.2f factorizations "
+      "(%d Newton iterations, %d indefinite exact Hessians)\n",
+      median(update), median(update) / factor, update_iterations.front(), rejected.front());
+  std::printf(
+      "equilibrium update, start at x + J ds: %.3f s = %.2f factorizations "
+      "(%d Newton iterations, %d indefinite exact Hessians)\n",
+      median(predicted_update), median(predicted_update) / factor, predicted_iterations.front(),
+      predicted_rejected.front());
   return 0;
 }

@@ -63,8 +63,10 @@ int main(int argc, char** argv) {
   std::vector<double> factor_times, factor_cpu(runs);
   for (int r = 0; r < runs; ++r)
     factor_times.push_back(seconds_of([&] { pf::WoodburySolver probe(scalar); }, &factor_cpu[r]));
-  std::printf("once per run: grounded Laplacian factorization (CHOLMOD) %.3f s wall, %.3f s CPU "
-              "(median of %d)\n", median(factor_times), median(factor_cpu), runs);
+  std::printf(
+      "once per run: grounded Laplacian factorization (CHOLMOD) %.3f s wall, %.3f s CPU "
+      "(median of %d)\n",
+      median(factor_times), median(factor_cpu), runs);
 
   pf::WoodburySolver solver(scalar);
   const Eigen::VectorXd h = gaussian(6 * m, 1, 1);
@@ -100,27 +102,29 @@ int main(int argc, char** argv) {
     if (rows == full_cg_rows) {
       const pf::ConjugateGradientResult cg = pf::conjugate_gradient(apply, h, 1e-6, cg_cap);
       cg_iterations = cg.iterations;
-      std::printf("CG with %d rows: %d iterations to relative residual %.2g%s (%.1f s); "
-                  "|y_cg - y_woodbury| / |y| = %.2g\n",
-                  rows, cg.iterations, cg.relative_residual, cg.converged ? "" : " (cap reached)",
-                  cg.seconds, (cg.y - solution.y).norm() / solution.y.norm());
+      std::printf(
+          "CG with %d rows: %d iterations to relative residual %.2g%s (%.1f s); "
+          "|y_cg - y_woodbury| / |y| = %.2g\n",
+          rows, cg.iterations, cg.relative_residual, cg.converged ? "" : " (cap reached)",
+          cg.seconds, (cg.y - solution.y).norm() / solution.y.norm());
     }
     const double prepare = median(prepare_times), solve = median(solve_times);
     table.push_back({rows, prepare, solve, prepare + solve, median(cpu_times),
                      solution.relative_residual, median(per_iteration), median(per_iteration_cpu),
                      0.0, solution.refinement_steps});
-    std::printf("rows %d: prepare %.3f s, solve %.3f s (wall), %.3f s CPU, residual %.2g after "
-                "%d refinements\n", rows, prepare, solve, median(cpu_times),
-                solution.relative_residual, solution.refinement_steps);
+    std::printf(
+        "rows %d: prepare %.3f s, solve %.3f s (wall), %.3f s CPU, residual %.2g after "
+        "%d refinements\n",
+        rows, prepare, solve, median(cpu_times), solution.relative_residual,
+        solution.refinement_steps);
     std::fflush(stdout);
   }
 
   std::printf("\n6m = %ld, medians of %d runs; CG time = s/iteration x %d iterations%s\n",
               static_cast<long>(6 * m), runs, cg_iterations,
               cg_iterations >= cg_cap ? " (cap: a lower bound)" : "");
-  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s %9s\n", "rows", "prepare s",
-              "solve s", "wall s", "CPU s", "residual", "CG s/it", "CG CPU/it", "CG s",
-              "speed-up");
+  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s %9s\n", "rows", "prepare s", "solve s",
+              "wall s", "CPU s", "residual", "CG s/it", "CG CPU/it", "CG s", "speed-up");
   if (cg_iterations < 0) std::printf("(no full CG run: CG s and speed-up need full_cg_rows)\n");
   for (Row& row : table) {
     row.cg_total = row.cg_iteration * std::max(cg_iterations, 0);

@@ -63,17 +63,15 @@ TEST(InfoCommand, NiftiGeometryAndVoxel) {
 }
 
 TEST(InfoCommand, LsaOrientedNifti) {
-  const nlohmann::json json =
-      info({"info", data("volumes/kmeans-t1/KmeansTest_T1UCharRaw.nii.gz"), "--voxel", "42",
-            "64", "15"});
+  const nlohmann::json json = info({"info", data("volumes/kmeans-t1/KmeansTest_T1UCharRaw.nii.gz"),
+                                    "--voxel", "42", "64", "15"});
   expect_vector(json["lps"], {84, 209, 128}, 1e-4);
   expect_vector(json["spacing"], {2, 2, 3}, 1e-6);
 }
 
 // First slice exact (IPP of brain_001); the uneven gaps are reported.
 TEST(InfoCommand, UnevenDicomSeries) {
-  const nlohmann::json json =
-      info({"info", data("dicom/brain-series"), "--voxel", "0", "0", "0"});
+  const nlohmann::json json = info({"info", data("dicom/brain-series"), "--voxel", "0", "0", "0"});
   EXPECT_EQ(json["size"], nlohmann::json({256, 256, 20}));
   expect_vector(json["lps"], {-110.5, -78.3063, -72.7575}, 1e-9);
   ASSERT_EQ(json["warnings"].size(), 1u);

@@ -165,8 +165,8 @@ TEST(SimulateCommand, FieldFileGivesTheSameShapeAsTheUniformFp) {
   // A tet template's surface is its boundary, over the box mesh's own vertex numbering.
   const Mesh surface = read_mesh((by_field / "result.obj").string());
   EXPECT_EQ(surface.triangles, box.triangles);
-  EXPECT_LT(max_difference(surface.vertices,
-                           from_field.vertices.topRows(surface.vertices.rows())), 1e-12);
+  EXPECT_LT(max_difference(surface.vertices, from_field.vertices.topRows(surface.vertices.rows())),
+            1e-12);
 }
 
 TEST(SimulateCommand, TetTemplateWithoutBoundaryTrianglesGetsThemFromItsTets) {
@@ -181,9 +181,9 @@ TEST(SimulateCommand, TetTemplateWithoutBoundaryTrianglesGetsThemFromItsTets) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Mesh surface = read_mesh((dir / "result.obj").string());
   EXPECT_EQ(surface.triangles.rows(), box.triangles.rows());
-  EXPECT_LT(max_difference(surface.vertices,
-                           stretched(box.vertices).topRows(surface.vertices.rows())),
-            1e-6 * kSize);
+  EXPECT_LT(
+      max_difference(surface.vertices, stretched(box.vertices).topRows(surface.vertices.rows())),
+      1e-6 * kSize);
   EXPECT_EQ(read_mesh((dir / "result.vtu").string()).triangles.rows(), box.triangles.rows());
 }
 
@@ -235,9 +235,9 @@ TEST(SimulateCommand, IterationCapWritesTheLastShapeAndExitsWithTwo) {
   const Mesh box = box_tet_mesh(Eigen::Vector3i(6, 3, 3), kLower, kUpper);
   const fs::path vtu = test_folder() / "box_tets.vtu";
   write_mesh(vtu.string(), box);
-  const fs::path csv = write_attachments(
-      "identity_tets.csv",
-      end_attachments(box.vertices, [](const Eigen::Vector3d& p) { return p; }));
+  const fs::path csv =
+      write_attachments("identity_tets.csv",
+                        end_attachments(box.vertices, [](const Eigen::Vector3d& p) { return p; }));
   const fs::path dir = absent_path("capped");
   const CliRun run = run_cli({"simulate", vtu.string(), "--fp", "2 0 0 1 0 1", "--attachments",
                               csv.string(), "--max-iterations", "1", "-o", dir.string()});
@@ -265,7 +265,7 @@ void expect_refused(std::vector<std::string> args, const fs::path& dir,
 class SimulateErrors : public ::testing::Test {
  protected:
   void SetUp() override {
-      write_mesh(vtu.string(), box);
+    write_mesh(vtu.string(), box);
     write_attachments("errors.csv", stretched_ends(box.vertices));
   }
   const Mesh box = box_tet_mesh(Eigen::Vector3i(4, 2, 2), kLower, kUpper);
@@ -303,11 +303,10 @@ TEST_F(SimulateErrors, FieldWithAnotherTetCountNamesBothFiles) {
   other.cell_data["s"].col(5).setOnes();
   const fs::path field = test_folder() / "other_field.vtu";
   write_mesh(field.string(), other);
-  expect_refused({"simulate", vtu.string(), "--fp-field", field.string(), "--attachments",
-                  csv.string()},
-                 dir,
-                 {field.string() + ": ", vtu.string(), std::to_string(other.tets.rows()) + " tets",
-                  std::to_string(box.tets.rows())});
+  expect_refused(
+      {"simulate", vtu.string(), "--fp-field", field.string(), "--attachments", csv.string()}, dir,
+      {field.string() + ": ", vtu.string(), std::to_string(other.tets.rows()) + " tets",
+       std::to_string(box.tets.rows())});
 }
 
 TEST_F(SimulateErrors, BrokenAttachmentCsvNamesTheFileAndLine) {
@@ -320,9 +319,9 @@ TEST_F(SimulateErrors, BrokenAttachmentCsvNamesTheFileAndLine) {
 }
 
 TEST_F(SimulateErrors, AttachmentFarOutsideTheTemplateNamesItsLabelAndDistance) {
-  const fs::path outside = write_attachments(
-      "outside.csv", {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)},
-                      {Eigen::Vector3d(25, 5, 5), Eigen::Vector3d(25, 5, 5)}});
+  const fs::path outside =
+      write_attachments("outside.csv", {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)},
+                                        {Eigen::Vector3d(25, 5, 5), Eigen::Vector3d(25, 5, 5)}});
   expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", outside.string()},
                  dir, {outside.string() + ": point 2 ('end1')", "5 mm outside"});
 }
@@ -331,8 +330,8 @@ TEST_F(SimulateErrors, OpenSurfaceTemplateIsNamed) {
   Mesh open = box_surface();
   open.triangles.conservativeResize(open.triangles.rows() - 1, 3);
   const fs::path obj = write_obj_text(test_folder() / "open_box.obj", open);
-  expect_refused({"simulate", obj.string(), "--fp", kStretchFp, "--attachments", csv.string()},
-                 dir, {obj.string() + ": ", "boundary edges"});
+  expect_refused({"simulate", obj.string(), "--fp", kStretchFp, "--attachments", csv.string()}, dir,
+                 {obj.string() + ": ", "boundary edges"});
 }
 
 TEST_F(SimulateErrors, NoAttachmentsWithoutPinIsRefused) {
@@ -346,18 +345,18 @@ TEST_F(SimulateErrors, ContradictoryOrMissingOptionsAreRefused) {
   expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--fp-field", vtu.string(),
                   "--attachments", csv.string()},
                  dir, {"exactly one of --fp"});
-  expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", csv.string(),
-                  "--pin-rigid"},
-                 dir, {"--pin-rigid is for an object without attachments"});
+  expect_refused(
+      {"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", csv.string(), "--pin-rigid"},
+      dir, {"--pin-rigid is for an object without attachments"});
   expect_refused({"simulate", vtu.string(), "--fp", kStretchFp, "--attachments", csv.string(),
                   "--poisson", "0.5"},
                  dir, {"--poisson", "Poisson's ratio in (-1, 0.5)"});
 }
 
 TEST_F(SimulateErrors, FieldWithoutTheStrainArrayIsNamed) {
-  expect_refused({"simulate", vtu.string(), "--fp-field", vtu.string(), "--attachments",
-                  csv.string()},
-                 dir, {vtu.string() + ": ", "cell array 's' with 6 components"});
+  expect_refused(
+      {"simulate", vtu.string(), "--fp-field", vtu.string(), "--attachments", csv.string()}, dir,
+      {vtu.string() + ": ", "cell array 's' with 6 components"});
 }
 
 }  // namespace

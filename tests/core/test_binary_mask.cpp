@@ -11,7 +11,9 @@ pf::BinaryMask hollow_cube_with_stray_voxel() {
   mask.inside.assign(12 * 12 * 12, 0);
   mask.voxel_to_lps = pf::voxel_to_lps_matrix(Eigen::Vector3d(-10, 5, 2), Eigen::Vector3d(2, 2, 3),
                                               Eigen::Matrix3d::Identity());
-  auto at = [&](int i, int j, int k) -> std::uint8_t& { return mask.inside[i + 12 * (j + 12 * k)]; };
+  auto at = [&](int i, int j, int k) -> std::uint8_t& {
+    return mask.inside[i + 12 * (j + 12 * k)];
+  };
   for (int k = 3; k < 9; ++k)
     for (int j = 3; j < 9; ++j)
       for (int i = 3; i < 9; ++i)

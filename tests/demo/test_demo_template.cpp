@@ -41,10 +41,12 @@ TEST(DemoTemplate, IsOneClosedManifoldGenusZeroShellOfAFewThousandGoodTriangles)
   EXPECT_GT(pf::enclosed_volume(mesh.vertices, mesh.triangles), 0) << "triangles must face out";
 
   std::vector<double> angles(mesh.triangles.rows());
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) angles[t] = smallest_angle_degrees(mesh, t);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    angles[t] = smallest_angle_degrees(mesh, t);
   std::sort(angles.begin(), angles.end());
   EXPECT_GT(angles.front(), 5.0) << "no sliver triangles";
-  EXPECT_GT(angles[angles.size() / 100], 15.0) << "99% of triangles have all angles above 15 degrees";
+  EXPECT_GT(angles[angles.size() / 100], 15.0)
+      << "99% of triangles have all angles above 15 degrees";
 }
 
 TEST(DemoTemplate, TetGenMeshesItKeepingTheSurface) {
@@ -76,7 +78,8 @@ TEST(DemoTemplate, LiesOverTheSubjectsBrainInTheDemoScan) {
     }
   }
   // It was placed by the brain mask's centroid and volume: check both independently.
-  const pf::BinaryMask mask = pf::fill_cavities(pf::largest_component(pf::threshold_above(brain, 0)));
+  const pf::BinaryMask mask =
+      pf::fill_cavities(pf::largest_component(pf::threshold_above(brain, 0)));
   const double mask_volume = mask.count() * mask.voxel_volume();
   EXPECT_NEAR(pf::enclosed_volume(mesh.vertices, mesh.triangles) / mask_volume, 1.0, 0.05);
   const Eigen::Vector3d mesh_centre = mesh.vertices.colwise().mean();

@@ -17,8 +17,7 @@ pf::BinaryMask ball_on_oblique_grid(const Eigen::Vector3d& centre, double radius
   pf::BinaryMask mask;
   mask.size = {60, 50, 42};
   const Eigen::Vector3d half_extent = spacing.cwiseProduct(Eigen::Vector3d(59, 49, 41)) / 2;
-  mask.voxel_to_lps =
-      pf::voxel_to_lps_matrix(centre - direction * half_extent, spacing, direction);
+  mask.voxel_to_lps = pf::voxel_to_lps_matrix(centre - direction * half_extent, spacing, direction);
   mask.inside.resize(60 * 50 * 42);
   std::size_t v = 0;
   for (int k = 0; k < 42; ++k)

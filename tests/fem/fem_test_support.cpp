@@ -54,9 +54,9 @@ Eigen::VectorXd smooth_plastic_strains(const Mesh& mesh, double amplitude) {
     for (int a = 0; a < 4; ++a) c += 0.25 * mesh.vertices.row(mesh.tets(t, a)).transpose();
     const Eigen::Vector3d u = (c - lower).cwiseQuotient(extent);
     Vector6d st;
-    st << 1.0 + amplitude * u.x(), 0.3 * amplitude * std::sin(3.0 * u.y()),
-        0.2 * amplitude * u.z(), 1.0 - 0.5 * amplitude * u.y() * u.x(),
-        0.25 * amplitude * std::cos(2.0 * u.x()), 1.0 + 0.7 * amplitude * u.z() * u.z();
+    st << 1.0 + amplitude * u.x(), 0.3 * amplitude * std::sin(3.0 * u.y()), 0.2 * amplitude * u.z(),
+        1.0 - 0.5 * amplitude * u.y() * u.x(), 0.25 * amplitude * std::cos(2.0 * u.x()),
+        1.0 + 0.7 * amplitude * u.z() * u.z();
     s.segment<6>(6 * t) = st;
   }
   return s;

@@ -22,8 +22,8 @@ TEST(BoxTetMesh, TetsFillTheBoxWithPositiveVolumes) {
   for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t) {
     Eigen::Matrix3d edges;
     for (int e = 0; e < 3; ++e)
-      edges.col(e) = (mesh.vertices.row(mesh.tets(t, e + 1)) - mesh.vertices.row(mesh.tets(t, 0)))
-                         .transpose();
+      edges.col(e) =
+          (mesh.vertices.row(mesh.tets(t, e + 1)) - mesh.vertices.row(mesh.tets(t, 0))).transpose();
     volume += edges.determinant() / 6.0;
   }
   const double box_volume = (upper - lower).prod();

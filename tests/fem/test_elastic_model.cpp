@@ -25,9 +25,9 @@ struct AssembledCase {
     for (int v = 0; v < model.vertex_count(); ++v) {
       const Eigen::Vector3d p = x.segment<3>(3 * v);
       const double angle = 0.02 * p.x();
-      x.segment<3>(3 * v) = Eigen::Vector3d(
-          p.x() * 1.1, p.y() * std::cos(angle) - p.z() * std::sin(angle),
-          p.y() * std::sin(angle) + p.z() * std::cos(angle) + 0.01 * p.x() * p.x());
+      x.segment<3>(3 * v) =
+          Eigen::Vector3d(p.x() * 1.1, p.y() * std::cos(angle) - p.z() * std::sin(angle),
+                          p.y() * std::sin(angle) + p.z() * std::cos(angle) + 0.01 * p.x() * p.x());
     }
   }
 };

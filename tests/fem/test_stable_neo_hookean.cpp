@@ -23,7 +23,7 @@ std::vector<Eigen::Matrix3d> sample_deformation_gradients() {
   for (int i = 0; i < 6; ++i) {
     Eigen::Matrix3d H;
     for (int j = 0; j < 9; ++j) H(j) = normal(rng);
-    samples.push_back(Eigen::Matrix3d::Identity() + 0.01 * H);  // near rest
+    samples.push_back(Eigen::Matrix3d::Identity() + 0.01 * H);                   // near rest
     samples.push_back(test::random_rotation(rng) * test::random_spd(rng, 0.7));  // far, rotated
     samples.push_back(Eigen::Matrix3d::Identity() + 0.8 * H);  // far, possibly inverted
   }

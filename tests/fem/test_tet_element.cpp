@@ -61,8 +61,8 @@ TEST(TetElement, GradientIsTheEnergyDerivative) {
       return Eigen::VectorXd::Constant(1, tet_energy(kMaterial, c.rest, unflat(v), c.s));
     };
     const Eigen::MatrixXd fd = test::central_difference_jacobian(energy, flat(c.x), 1e-6);
-    EXPECT_LT(test::relative_error(tet_energy_gradient(kMaterial, c.rest, c.x, c.s),
-                                   fd.transpose(), 1e-6),
+    EXPECT_LT(test::relative_error(tet_energy_gradient(kMaterial, c.rest, c.x, c.s), fd.transpose(),
+                                   1e-6),
               1e-6);
   }
 }
@@ -85,9 +85,9 @@ TEST(TetElement, PlasticDerivativeIsTheGradientDerivativeInS) {
       return tet_energy_gradient(kMaterial, c.rest, c.x, s);
     };
     const Eigen::MatrixXd fd = test::central_difference_jacobian(gradient, c.s, 1e-6);
-    EXPECT_LT(test::relative_error(tet_gradient_plastic_derivative(kMaterial, c.rest, c.x, c.s),
-                                   fd),
-              1e-6);
+    EXPECT_LT(
+        test::relative_error(tet_gradient_plastic_derivative(kMaterial, c.rest, c.x, c.s), fd),
+        1e-6);
   }
 }
 

@@ -9,8 +9,8 @@ namespace pf {
 namespace {
 
 TEST(BrentMinimizer, FindsTheMinimumOfAQuadraticInFewEvaluations) {
-  const LineMinimum min = brent_minimize([](double t) { return 3.0 * (t - 0.3) * (t - 0.3) + 2.0; },
-                                         0.0, 1.0);
+  const LineMinimum min =
+      brent_minimize([](double t) { return 3.0 * (t - 0.3) * (t - 0.3) + 2.0; }, 0.0, 1.0);
   EXPECT_TRUE(min.converged);
   EXPECT_NEAR(min.eta, 0.3, 2e-3);
   EXPECT_NEAR(min.value, 2.0, 1e-5);
@@ -18,7 +18,9 @@ TEST(BrentMinimizer, FindsTheMinimumOfAQuadraticInFewEvaluations) {
 }
 
 TEST(BrentMinimizer, FindsTheMinimumOfAQuartic) {
-  const auto quartic = [](double t) { return std::pow(t - 0.62, 4) + 0.1 * (t - 0.62) * (t - 0.62); };
+  const auto quartic = [](double t) {
+    return std::pow(t - 0.62, 4) + 0.1 * (t - 0.62) * (t - 0.62);
+  };
   BrentOptions tight;
   tight.absolute_tolerance = 1e-6;
   tight.max_evaluations = 40;

@@ -37,7 +37,8 @@ void expect_consistent(const SurfacePoint& sp, const Mesh& mesh, const Vertices&
   ASSERT_GE(sp.point.tet, 0);
   EXPECT_NEAR(sp.point.weights.sum(), 1.0, 1e-12);
   EXPECT_GE(sp.point.weights.minCoeff(), 0.0);
-  const Eigen::Vector3d reproduced = material_point_position(sp.point, mesh.tets, as_position_vector(x));
+  const Eigen::Vector3d reproduced =
+      material_point_position(sp.point, mesh.tets, as_position_vector(x));
   EXPECT_LT((reproduced - sp.closest).norm(), 1e-10);
   EXPECT_NEAR((sp.closest - target).norm(), sp.distance, 1e-10);
   // Zero weight on the corner opposite the boundary face.
@@ -128,7 +129,8 @@ TEST(SurfaceClosestPoints, UsesTheMeshTrianglesWhenGiven) {
   }
   mesh.triangles = top;
   const SurfaceClosestPoints surface(mesh);
-  const SurfacePoint sp = surface.closest({10, 0, 1});  // nearest to the bottom, but only top counts
+  const SurfacePoint sp =
+      surface.closest({10, 0, 1});  // nearest to the bottom, but only top counts
   EXPECT_NEAR(sp.distance, kUpper.z() - 1.0, 1e-12);
 }
 
@@ -166,7 +168,8 @@ TEST(MarkerRows, RowsTimesXIsTheMaterialPointPosition) {
   sparse.setFromTriplets(triplets.begin(), triplets.end());
   EXPECT_EQ((Eigen::MatrixXd(sparse) - rows).norm(), 0.0);
 
-  EXPECT_THROW(add_marker_rows({-1, point.weights}, mesh.tets, 1.0, 0, rows), std::invalid_argument);
+  EXPECT_THROW(add_marker_rows({-1, point.weights}, mesh.tets, 1.0, 0, rows),
+               std::invalid_argument);
   EXPECT_THROW(add_marker_rows(point, mesh.tets, 1.0, 4, rows), std::invalid_argument);
 }
 

@@ -40,7 +40,8 @@ Eigen::MatrixXd realistic_marker_rows(Eigen::Index rows, const Mesh& mesh, unsig
   for (Eigen::Index t = 0; t < m; ++t) {
     Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
     for (int a = 0; a < 4; ++a) p += 0.25 * mesh.vertices.row(mesh.tets(t, a));
-    const Eigen::Array3d u = (2.0 * (p - lower).array() / (upper - lower).array() - 1.0).transpose();
+    const Eigen::Array3d u =
+        (2.0 * (p - lower).array() / (upper - lower).array() - 1.0).transpose();
     basis.row(t) << 1.0, u.x(), u.y(), u.z(), u.x() * u.x(), u.y() * u.y(), u.z() * u.z(),
         u.x() * u.y(), u.y() * u.z(), u.z() * u.x();
   }
@@ -96,8 +97,7 @@ TEST(WoodburySolver, RefinedSolveMatchesADenseSolveOfH) {
   const Eigen::MatrixXd z = realistic_marker_rows(60, fit.mesh, 11);
   const Eigen::MatrixXd h_dense = fit.laplacian_squared + z.transpose() * z;
   const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h_dense, Eigen::EigenvaluesOnly)
-          .eigenvalues();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h_dense, Eigen::EigenvaluesOnly).eigenvalues();
   const double condition = eigenvalues.maxCoeff() / eigenvalues.minCoeff();
   std::printf("cond(H) = %.3g (6m = %ld, %ld marker rows)\n", condition,
               static_cast<long>(6 * fit.m), static_cast<long>(z.rows()));

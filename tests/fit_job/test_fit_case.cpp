@@ -163,8 +163,8 @@ TEST(FitCaseErrors, MissingCaseTemplateOrMarkersNameTheCase) {
 
   const fs::path no_markers = fresh_folder("no_markers");
   write_text(no_markers / "template.obj", "");
-  expect_error_naming(file_error([&] { read_fit_case(no_markers.string()); }),
-                      no_markers.string(), "no markers");
+  expect_error_naming(file_error([&] { read_fit_case(no_markers.string()); }), no_markers.string(),
+                      "no markers");
 
   const fs::path dir = fresh_folder("json_missing_template");
   write_text(dir / "icp.csv", kIcp);
@@ -192,29 +192,27 @@ TEST(FitCaseErrors, BadJsonUnknownKeysAndSettingsNameTheFile) {
   expect_error_naming(file_error([&] { read_fit_case(unknown_key); }), unknown_key,
                       "unknown key 'temp1ate'");
 
-  const std::string unknown_setting = write_text(
-      dir / "setting.json",
-      R"({"template": "template.obj", "icp": "icp.csv", "settings": {"aplha": 3}})");
+  const std::string unknown_setting =
+      write_text(dir / "setting.json",
+                 R"({"template": "template.obj", "icp": "icp.csv", "settings": {"aplha": 3}})");
   const std::string message = file_error([&] { read_fit_case(unknown_setting); });
   expect_error_naming(message, unknown_setting, "unknown setting 'aplha'");
   EXPECT_NE(message.find("alpha"), std::string::npos) << "lists the known settings: " << message;
 
-  const std::string wrong_type = write_text(
-      dir / "type.json",
-      R"({"template": "template.obj", "icp": "icp.csv",
+  const std::string wrong_type = write_text(dir / "type.json",
+                                            R"({"template": "template.obj", "icp": "icp.csv",
           "settings": {"max_iterations_per_stage": 2.5}})");
   expect_error_naming(file_error([&] { read_fit_case(wrong_type); }), wrong_type,
                       "'max_iterations_per_stage' must be a whole number");
 
-  const std::string not_bool = write_text(
-      dir / "bool.json",
-      R"({"template": "template.obj", "icp": "icp.csv",
+  const std::string not_bool = write_text(dir / "bool.json",
+                                          R"({"template": "template.obj", "icp": "icp.csv",
           "settings": {"keep_landmarks_in_icp_stage": "yes"}})");
   expect_error_naming(file_error([&] { read_fit_case(not_bool); }), not_bool,
                       "'keep_landmarks_in_icp_stage' must be true or false");
 
-  const std::string wrong_kind = write_text(
-      dir / "kind.json", R"({"template": "template.obj", "markers": "icp.csv"})");
+  const std::string wrong_kind =
+      write_text(dir / "kind.json", R"({"template": "template.obj", "markers": "icp.csv"})");
   expect_error_naming(file_error([&] { read_fit_case(wrong_kind); }), "icp.csv", ".mrk.json");
 }
 
@@ -226,16 +224,15 @@ TEST(FitCaseErrors, UnknownSettingInTheFolderNamesPlasticfitJson) {
   expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), settings,
                       "unknown setting 'max_iterations'");
   write_text(dir / "plasticfit.json", R"({"alpha": )");
-  expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), settings,
-                      "not valid JSON");
+  expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), settings, "not valid JSON");
 }
 
 TEST(FitCaseErrors, BrokenMarkerFilesNameTheFile) {
   const fs::path dir = fresh_folder("bad_csv");
   write_text(dir / "template.obj", "");
-  const std::string landmarks = write_text(
-      dir / "landmarks.csv",
-      "template_x,template_y,template_z,target_x,target_y,target_z\n1,2,3,4,five,6\n");
+  const std::string landmarks =
+      write_text(dir / "landmarks.csv",
+                 "template_x,template_y,template_z,target_x,target_y,target_z\n1,2,3,4,five,6\n");
   expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), landmarks, "line 2");
 
   fs::remove(landmarks);
@@ -244,8 +241,7 @@ TEST(FitCaseErrors, BrokenMarkerFilesNameTheFile) {
 
   fs::remove(icp);
   const std::string attachments = write_text(dir / "attachments.csv", "x,y,z\n1,2,3\n");
-  expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), attachments,
-                      "template_x");
+  expect_error_naming(file_error([&] { read_fit_case(dir.string()); }), attachments, "template_x");
 
   fs::remove(attachments);
   write_text(dir / "icp.csv", kIcp);

@@ -58,8 +58,8 @@ void write_markers(const fs::path& dir) {
     for (const auto& [y, z] : std::vector<std::pair<double, double>>{
              {2.5, 2.5}, {7.5, 2.5}, {2.5, 7.5}, {7.5, 7.5}, {5, 5}}) {
       const Eigen::Vector3d p(x, y, z);
-      attachments.push_back({"end " + std::to_string(attachments.size() + 1), p, stretched(p),
-                             false});
+      attachments.push_back(
+          {"end " + std::to_string(attachments.size() + 1), p, stretched(p), false});
     }
   }
   write_pair_csv((dir / "attachments.csv").string(), attachments);

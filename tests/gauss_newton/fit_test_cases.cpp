@@ -74,8 +74,8 @@ BeamCase bent_stretched_beam(const Eigen::Vector3i& cells, int icp_markers, doub
   c.length = 100.0 * scale;
   const double half = 10.0 * scale;
   const double length = c.length;
-  c.mesh = box_tet_mesh(cells, Eigen::Vector3d(0, -half, -half),
-                        Eigen::Vector3d(length, half, half));
+  c.mesh =
+      box_tet_mesh(cells, Eigen::Vector3d(0, -half, -half), Eigen::Vector3d(length, half, half));
   // Bend along an arc of radius 1.5 L about the beam's middle, after stretching y by
   // 1 + sin²(π x / L) (1 at the ends, 2 in the middle).
   const double radius = 1.5 * length;
@@ -92,7 +92,7 @@ BeamCase bent_stretched_beam(const Eigen::Vector3i& cells, int icp_markers, doub
     c.input.attachments.push_back({"end", p, c.truth(p)});
   }
   const std::vector<Eigen::Vector3d> landmarks = {
-      {0.5 * length, half, 0}, {0.5 * length, -half, 0}, {0.5 * length, 0, half},
+      {0.5 * length, half, 0},  {0.5 * length, -half, 0}, {0.5 * length, 0, half},
       {0.5 * length, 0, -half}, {0.25 * length, half, 0}, {0.75 * length, -half, 0}};
   for (const Eigen::Vector3d& p : landmarks) c.input.landmarks.push_back({"", p, c.truth(p)});
   for (const Eigen::Vector3d& p : surface_samples(c.mesh, icp_markers, 7))
@@ -102,9 +102,9 @@ BeamCase bent_stretched_beam(const Eigen::Vector3i& cells, int icp_markers, doub
 
 Mesh icosphere(double radius, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0},
-                                    {0, -1, t}, {0, 1, t},  {0, -1, -t}, {0, 1, -t},
-                                    {t, 0, -1}, {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},

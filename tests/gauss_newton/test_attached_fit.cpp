@@ -27,18 +27,20 @@ void print_fit(const char* name, const FitResult& r) {
   std::printf("%s: %zu iterations, stop: %s, clamps %d\n", name, r.log.size(),
               r.stop_reason.c_str(), r.clamp_events);
   for (const FitIteration& i : r.log)
-    std::printf("    %-28s %2d objective %.6g eta %.3f evals %d clamped %d ICP max %.3f "
-                "LM max %.3f att max %.3f (%.2f s)\n",
-                i.stage.c_str(), i.iteration, i.objective, i.eta, i.line_search_evaluations,
-                i.clamped_tets, i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks),
-                i.errors.max(i.errors.attachments), i.seconds);
+    std::printf(
+        "    %-28s %2d objective %.6g eta %.3f evals %d clamped %d ICP max %.3f "
+        "LM max %.3f att max %.3f (%.2f s)\n",
+        i.stage.c_str(), i.iteration, i.objective, i.eta, i.line_search_evaluations, i.clamped_tets,
+        i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks),
+        i.errors.max(i.errors.attachments), i.seconds);
   for (const auto& [stage, seconds] : r.stage_seconds)
     std::printf("  stage %-28s %.2f s\n", stage.c_str(), seconds);
   const MarkerErrors& e = r.after;
-  std::printf("  errors (mm) mean/max: ICP %.4f/%.4f, landmarks %.4f/%.4f, attachments "
-              "%.4f/%.4f\n",
-              e.mean(e.icp), e.max(e.icp), e.mean(e.landmarks), e.max(e.landmarks),
-              e.mean(e.attachments), e.max(e.attachments));
+  std::printf(
+      "  errors (mm) mean/max: ICP %.4f/%.4f, landmarks %.4f/%.4f, attachments "
+      "%.4f/%.4f\n",
+      e.mean(e.icp), e.max(e.icp), e.mean(e.landmarks), e.max(e.landmarks), e.mean(e.attachments),
+      e.max(e.attachments));
 }
 
 double max_vertex_error(const Eigen::VectorXd& x, const Mesh& truth) {
@@ -62,12 +64,13 @@ TEST(AttachedFit, RecoversABentBeamStretchedTwiceInTheMiddle) {
   const test::Distances d =
       test::distances_to_surface(points_of(r.x, boundary_vertices(beam.mesh)), target_surface);
   const Mesh truth = test::mapped_mesh(beam.mesh, beam.truth);
-  std::printf("  result surface to target surface: mean %.3f mm, max %.3f mm; max vertex error "
-              "%.3f mm (template: %.3f mm)\n",
-              d.mean, d.max, max_vertex_error(r.x, truth),
-              max_vertex_error(Eigen::Map<const Eigen::VectorXd>(beam.mesh.vertices.data(),
-                                                                 beam.mesh.vertices.size()),
-                               truth));
+  std::printf(
+      "  result surface to target surface: mean %.3f mm, max %.3f mm; max vertex error "
+      "%.3f mm (template: %.3f mm)\n",
+      d.mean, d.max, max_vertex_error(r.x, truth),
+      max_vertex_error(
+          Eigen::Map<const Eigen::VectorXd>(beam.mesh.vertices.data(), beam.mesh.vertices.size()),
+          truth));
   EXPECT_LE(d.mean, 0.5);
 }
 
@@ -123,8 +126,8 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
     truth.vertices.row(v) = truth_eq.x.segment<3>(3 * v).transpose();
   input.icp_targets = test::surface_samples(truth, 300, 11);
   const std::vector<Eigen::Vector3d> landmarks = {
-      {-0.25 * length, 9.5, 0}, {0, -9.5, 0}, {0.25 * length, 0, 9.5},
-      {0, 0, -9.5}, {0, 6, 6}, {-0.25 * length, -6, -6}};
+      {-0.25 * length, 9.5, 0}, {0, -9.5, 0}, {0.25 * length, 0, 9.5}, {0, 0, -9.5}, {0, 6, 6},
+      {-0.25 * length, -6, -6}};
   for (const Eigen::Vector3d& p : landmarks) {
     const MaterialPoint mp = embedder.embed(p).point;
     input.landmarks.push_back(
@@ -135,15 +138,16 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
   std::printf("  truth: attachment error max %.3f mm\n", [&] {
     double worst = 0;
     for (const AttachmentSpring& a : springs)
-      worst = std::max(
-          worst, (material_point_position(a.point, mesh.tets, truth_eq.x) - a.target).norm());
+      worst = std::max(worst,
+                       (material_point_position(a.point, mesh.tets, truth_eq.x) - a.target).norm());
     return worst;
   }());
   const double vertex_error = max_vertex_error(r.x, truth);
   double fp_error = 0, fp_norm = 0;
   for (int t = 0; t < m; ++t) {
     fp_error += (plastic_strain_matrix(r.s.segment<6>(6 * t)) -
-                 plastic_strain_matrix(s_true.segment<6>(6 * t))).norm();
+                 plastic_strain_matrix(s_true.segment<6>(6 * t)))
+                    .norm();
     fp_norm += plastic_strain_matrix(s_true.segment<6>(6 * t)).norm();
   }
   // Sparse surface points fix the surface, not where each vertex slides along it: the shape is
@@ -153,13 +157,13 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
     result.vertices.row(v) = r.x.segment<3>(3 * v).transpose();
   const std::vector<int> boundary = boundary_vertices(mesh);
   const double to_truth = test::distances_to_surface(points_of(r.x, boundary), truth).max;
-  const double to_result =
-      test::distances_to_surface(points_of(truth_eq.x, boundary), result).max;
-  std::printf("  surface distance result->truth %.3f mm, truth->result %.3f mm (%.2f %% of the "
-              "size %.1f mm); max vertex error %.3f mm (template: %.3f mm); mean relative Fp "
-              "error %.3f\n",
-              to_truth, to_result, 100 * std::max(to_truth, to_result) / size, size, vertex_error,
-              max_vertex_error(model.rest_positions(), truth), fp_error / fp_norm);
+  const double to_result = test::distances_to_surface(points_of(truth_eq.x, boundary), result).max;
+  std::printf(
+      "  surface distance result->truth %.3f mm, truth->result %.3f mm (%.2f %% of the "
+      "size %.1f mm); max vertex error %.3f mm (template: %.3f mm); mean relative Fp "
+      "error %.3f\n",
+      to_truth, to_result, 100 * std::max(to_truth, to_result) / size, size, vertex_error,
+      max_vertex_error(model.rest_positions(), truth), fp_error / fp_norm);
   EXPECT_LE(std::max(to_truth, to_result), 0.01 * size);
   EXPECT_LE(vertex_error, 0.01 * size);
 }
@@ -206,10 +210,11 @@ TEST(AttachedFit, OneLandmarkPulledOutwardMakesNoSpike) {
       test::max_dihedral_bend_degrees(sphere.triangles, model.rest_positions());
   const double bend_fem = test::max_dihedral_bend_degrees(sphere.triangles, plain.x);
   const double bend_ours = test::max_dihedral_bend_degrees(sphere.triangles, ours.x);
-  std::printf("  %ld tets; landmark error: FEM %.3f mm, ours %.3f mm; max bend between adjacent "
-              "faces: template %.1f deg, FEM %.1f deg, ours %.1f deg\n",
-              static_cast<long>(mesh.tets.rows()), fem_landmark, ours.after.landmarks[0],
-              bend_rest, bend_fem, bend_ours);
+  std::printf(
+      "  %ld tets; landmark error: FEM %.3f mm, ours %.3f mm; max bend between adjacent "
+      "faces: template %.1f deg, FEM %.1f deg, ours %.1f deg\n",
+      static_cast<long>(mesh.tets.rows()), fem_landmark, ours.after.landmarks[0], bend_rest,
+      bend_fem, bend_ours);
   EXPECT_LE(ours.after.landmarks[0], 0.05 * 0.25 * radius);
   EXPECT_LE(fem_landmark, 0.05 * 0.25 * radius);
   EXPECT_LT(bend_ours, 0.5 * bend_fem);
@@ -228,8 +233,8 @@ TEST(AttachedFit, DefaultsWorkFromTwoToThirtyCentimetres) {
     EXPECT_FALSE(r.diverged);
     EXPECT_LE(relative_max.back(), 1e-3) << "scale " << scale;
   }
-  std::printf("  relative ICP error mean/max: 2 cm %.2e/%.2e, 30 cm %.2e/%.2e\n",
-              relative_mean[0], relative_max[0], relative_mean[1], relative_max[1]);
+  std::printf("  relative ICP error mean/max: 2 cm %.2e/%.2e, 30 cm %.2e/%.2e\n", relative_mean[0],
+              relative_max[0], relative_mean[1], relative_max[1]);
   EXPECT_NEAR(relative_mean[0], relative_mean[1],
               0.1 * std::max(relative_mean[0], relative_mean[1]) + 1e-6);
 }
@@ -258,8 +263,7 @@ TEST(AttachedFit, CancelReturnsTheBestIterateAndResumeContinues) {
   print_fit("resumed", resumed);
   EXPECT_FALSE(resumed.cancelled);
   EXPECT_LT(resumed.after.max(resumed.after.icp), stopped.after.max(stopped.after.icp));
-  EXPECT_LE(resumed.after.max(resumed.after.icp),
-            1e-3 * bounding_box_diagonal(beam.mesh.vertices));
+  EXPECT_LE(resumed.after.max(resumed.after.icp), 1e-3 * bounding_box_diagonal(beam.mesh.vertices));
 }
 
 TEST(AttachedFit, RefusesAnObjectWithoutAttachments) {

@@ -85,8 +85,7 @@ class GaussNewtonStepTest : public ::testing::Test {
   }
 
   double objective(const Eigen::VectorXd& s) const {
-    return 0.5 * (laplacian_ * s).squaredNorm() +
-           marker_energy(terms_, mesh_.tets, equilibrium(s));
+    return 0.5 * (laplacian_ * s).squaredNorm() + marker_energy(terms_, mesh_.tets, equilibrium(s));
   }
 
   Mesh mesh_;

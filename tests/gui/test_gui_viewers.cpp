@@ -37,18 +37,21 @@ void show_and_settle(QWidget& window) {
   QTest::qWait(300);
 }
 
-void check_view_shows_scan_and_contour(SliceView* view, const QColor& contour, const QString& name) {
+void check_view_shows_scan_and_contour(SliceView* view, const QColor& contour,
+                                       const QString& name) {
   const QImage image = view->renderedImage();
   QVERIFY2(!image.isNull(), qPrintable(name));
   image.save(output_dir + "/" + name + ".png");
   const test::ImageContent content = test::image_content(image);
-  QVERIFY2(content.lit_fraction > 0.2,
-           qPrintable(QString("%1: only %2 of the pixels are lit").arg(name).arg(content.lit_fraction)));
+  QVERIFY2(
+      content.lit_fraction > 0.2,
+      qPrintable(QString("%1: only %2 of the pixels are lit").arg(name).arg(content.lit_fraction)));
   QVERIFY2(content.grey_levels > 20,
            qPrintable(QString("%1: only %2 grey levels").arg(name).arg(content.grey_levels)));
   const int contour_pixels = test::pixels_of_color(image, contour);
-  QVERIFY2(contour_pixels > 30,
-           qPrintable(QString("%1: %2 pixels of the contour colour").arg(name).arg(contour_pixels)));
+  QVERIFY2(
+      contour_pixels > 30,
+      qPrintable(QString("%1: %2 pixels of the contour colour").arg(name).arg(contour_pixels)));
 }
 
 }  // namespace
@@ -73,8 +76,9 @@ class GuiViewerTest : public QObject {
     QTest::qWait(100);
     const QColor contour = window_->scene()->meshColor(0);
     for (SliceOrientation orientation : all_slice_orientations)
-      check_view_shows_scan_and_contour(window_->views()->sliceView(orientation), contour,
-                                        QString("synthetic_") + slice_orientation_name(orientation));
+      check_view_shows_scan_and_contour(
+          window_->views()->sliceView(orientation), contour,
+          QString("synthetic_") + slice_orientation_name(orientation));
     const QImage image_3d = window_->views()->view3D()->renderedImage();
     image_3d.save(output_dir + "/synthetic_3d.png");
     QVERIFY(test::image_content(image_3d).grey_levels > 20);
@@ -123,7 +127,8 @@ class GuiViewerTest : public QObject {
                                       .arg(cursor.x(), 0, 'f', 1)
                                       .arg(cursor.y(), 0, 'f', 1)
                                       .arg(cursor.z(), 0, 'f', 1);
-    QVERIFY2(window_->positionText().startsWith(expected_text), qPrintable(window_->positionText()));
+    QVERIFY2(window_->positionText().startsWith(expected_text),
+             qPrintable(window_->positionText()));
     float intensity = 0;
     QVERIFY(window_->scene()->intensityAt(cursor, &intensity));
     QVERIFY(window_->positionText().endsWith(QString::number(intensity, 'g', 5)));
@@ -134,7 +139,7 @@ class GuiViewerTest : public QObject {
     window_->scene()->setVolume(std::make_shared<Volume>(test::synthetic_lsa_volume()));
     SliceView* axial = window_->views()->sliceView(SliceOrientation::Axial);
     SliceView* coronal = window_->views()->sliceView(SliceOrientation::Coronal);
-    QCOMPARE(axial->sliceStep(), 1.2);   // j (superior) spacing
+    QCOMPARE(axial->sliceStep(), 1.2);    // j (superior) spacing
     QCOMPARE(coronal->sliceStep(), 2.0);  // k (anterior) spacing
     axial->renderArea()->setFocus();
     const double start = axial->slicePosition();
@@ -147,8 +152,8 @@ class GuiViewerTest : public QObject {
 
     const double coronal_start = coronal->slicePosition();
     const QPoint inside(coronal->renderArea()->width() / 2, coronal->renderArea()->height() / 2);
-    QWheelEvent wheel(inside, coronal->renderArea()->mapToGlobal(inside), QPoint(),
-                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QWheelEvent wheel(inside, coronal->renderArea()->mapToGlobal(inside), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(coronal->renderArea(), &wheel);
     QVERIFY(std::abs(coronal->slicePosition() - (coronal_start + 2.0)) < 1e-9);
   }
@@ -170,8 +175,8 @@ class GuiViewerTest : public QObject {
     send(QEvent::MouseMove, end, Qt::NoButton, Qt::LeftButton);
     send(QEvent::MouseButtonRelease, end, Qt::LeftButton, Qt::NoButton);
     const WindowLevel after = window_->scene()->windowLevel();
-    QVERIFY(after.window > before.window);  // dragged right: wider
-    QVERIFY(after.level < before.level);    // dragged up: brighter
+    QVERIFY(after.window > before.window);                          // dragged right: wider
+    QVERIFY(after.level < before.level);                            // dragged up: brighter
     QVERIFY((window_->scene()->cursor() - cursor).norm() < 1e-12);  // Shift-drag is not a click
 
     const double mm = sagittal->millimetresPerPixel();
@@ -253,8 +258,9 @@ class GuiViewerTest : public QObject {
   void demo_opens_with_scan_and_template() {
     const QString demo = QStringLiteral(PLASTICFIT_SOURCE_DIR "/resources/demo");
     if (!QFile::exists(demo + "/scan.nii.gz") || !QFile::exists(demo + "/brain_template.obj"))
-      QSKIP("resources/demo/scan.nii.gz or brain_template.obj is not there yet (the lead adds "
-            "the demo case)");
+      QSKIP(
+          "resources/demo/scan.nii.gz or brain_template.obj is not there yet (the lead adds "
+          "the demo case)");
     show_and_settle(*window_);
     QVERIFY(window_->openDemo());
     QTest::qWait(300);

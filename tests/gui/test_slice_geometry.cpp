@@ -13,8 +13,8 @@ namespace {
 const Eigen::Vector3d L(1, 0, 0), P(0, 1, 0), S(0, 0, 1);
 
 void expect_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected) {
-  EXPECT_NEAR((actual - expected).norm(), 0.0, 1e-12) << actual.transpose() << " vs "
-                                                       << expected.transpose();
+  EXPECT_NEAR((actual - expected).norm(), 0.0, 1e-12)
+      << actual.transpose() << " vs " << expected.transpose();
 }
 
 // The demo scan's storage: i -> Left, j -> Superior, k -> Anterior, 1 x 1.5 x 2 mm.
@@ -46,8 +46,8 @@ TEST(SliceAxes, AreOrthonormalAndRightHanded) {
 
 TEST(SliceAxes, FollowSlicerRadiologicalConventions) {
   const SliceAxes axial = slice_axes(SliceOrientation::Axial);
-  expect_near(axial.right, L);   // patient's left on the screen's right
-  expect_near(axial.up, -P);     // anterior (nose) up
+  expect_near(axial.right, L);           // patient's left on the screen's right
+  expect_near(axial.up, -P);             // anterior (nose) up
   expect_near(axial.toward_viewer, -S);  // seen from the feet
   expect_near(axial.scroll, S);
 
@@ -121,7 +121,7 @@ TEST(SliceGrid, MapsPixelsToLpsThroughThePlaneAxes) {
   const Eigen::Vector4d pixel(grid.uv_origin.x() + 5 * grid.spacing,
                               grid.uv_origin.y() + 7 * grid.spacing, 0, 1);
   const Eigen::Vector3d lps = (grid.plane_to_lps * pixel).head<3>();
-  EXPECT_NEAR(lps.x(), point.x(), 1e-12);  // sagittal plane: fixed x
+  EXPECT_NEAR(lps.x(), point.x(), 1e-12);                 // sagittal plane: fixed x
   EXPECT_NEAR(lps.y(), grid.uv_origin.x() + 5.0, 1e-12);  // right = +y
   EXPECT_NEAR(lps.z(), grid.uv_origin.y() + 7.0, 1e-12);  // up = +z
 }

@@ -45,8 +45,7 @@ TEST(Fcsv, LpsFilesAreNotConverted) {
     const std::string path = write_test_file(
         std::string("fcsv_lps_") + system + ".fcsv",
         std::string("# Markups fiducial file version = 4.11\n# CoordinateSystem = ") + system +
-            "\n" + kSlicer4Columns +
-            "1,-1.5,2.25,3,0,0,0,1,1,1,1,tip,,vtkMRMLScalarVolumeNode1\n");
+            "\n" + kSlicer4Columns + "1,-1.5,2.25,3,0,0,0,1,1,1,1,tip,,vtkMRMLScalarVolumeNode1\n");
     const std::vector<MarkerPoint> points = read_fcsv(path);
     ASSERT_EQ(points.size(), 1u) << system;
     EXPECT_EQ(points[0].position, Eigen::Vector3d(-1.5, 2.25, 3)) << system;
@@ -73,10 +72,10 @@ TEST(Fcsv, ReadsQuotedLabelsLockFlagsAndCrlf) {
 }
 
 TEST(Fcsv, EarlySlicer4FileWithoutColumnsLineUsesSlicer4Layout) {
-  const std::string path = write_test_file(
-      "fcsv_no_columns.fcsv",
-      "# Markups fiducial file version = 4.3\n"
-      "vtkMRMLMarkupsFiducialNode_0,1,2,3,0,0,0,1,1,1,1,F-1,,\n");
+  const std::string path =
+      write_test_file("fcsv_no_columns.fcsv",
+                      "# Markups fiducial file version = 4.3\n"
+                      "vtkMRMLMarkupsFiducialNode_0,1,2,3,0,0,0,1,1,1,1,F-1,,\n");
   const std::vector<MarkerPoint> points = read_fcsv(path);
   ASSERT_EQ(points.size(), 1u);
   EXPECT_EQ(points[0].label, "F-1");
@@ -85,11 +84,11 @@ TEST(Fcsv, EarlySlicer4FileWithoutColumnsLineUsesSlicer4Layout) {
 }
 
 TEST(Fcsv, Slicer3ListLockLocksEveryPoint) {
-  const std::string path = write_test_file(
-      "fcsv_slicer3_locked.fcsv",
-      "# Fiducial List file /tmp/a.fcsv\n# name = a\n# locked = 1\n"
-      "# columns = label,x,y,z,sel,vis\n"
-      "a1,1,2,3,1,1\na2,4,5,6,1,1\n");
+  const std::string path =
+      write_test_file("fcsv_slicer3_locked.fcsv",
+                      "# Fiducial List file /tmp/a.fcsv\n# name = a\n# locked = 1\n"
+                      "# columns = label,x,y,z,sel,vis\n"
+                      "a1,1,2,3,1,1\na2,4,5,6,1,1\n");
   const std::vector<MarkerPoint> points = read_fcsv(path);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_TRUE(points[0].locked);
@@ -98,9 +97,9 @@ TEST(Fcsv, Slicer3ListLockLocksEveryPoint) {
 }
 
 TEST(Fcsv, HeaderWithoutPointsIsAnEmptyList) {
-  const std::string path = write_test_file(
-      "fcsv_no_points.fcsv", std::string("# Markups fiducial file version = 4.11\n") +
-                                 "# CoordinateSystem = LPS\n" + kSlicer4Columns);
+  const std::string path = write_test_file("fcsv_no_points.fcsv",
+                                           std::string("# Markups fiducial file version = 4.11\n") +
+                                               "# CoordinateSystem = LPS\n" + kSlicer4Columns);
   EXPECT_TRUE(read_fcsv(path).empty());
 }
 
@@ -114,8 +113,7 @@ TEST(Fcsv, BrokenFilesGiveErrorsNamingFileAndLine) {
   const std::string header = std::string("# Markups fiducial file version = 4.4\n") +
                              "# CoordinateSystem = 0\n" + kSlicer4Columns;
   const std::string not_number = write_test_file(
-      "fcsv_not_number.fcsv",
-      header + "1,1,2,3,0,0,0,1,1,1,0,a,,\n2,1,2,zz,0,0,0,1,1,1,0,b,,\n");
+      "fcsv_not_number.fcsv", header + "1,1,2,3,0,0,0,1,1,1,0,a,,\n2,1,2,zz,0,0,0,1,1,1,0,b,,\n");
   expect_file_error([&] { read_fcsv(not_number); }, not_number,
                     {"line 5", "z is not a number", "'zz'"});
 
@@ -128,19 +126,19 @@ TEST(Fcsv, BrokenFilesGiveErrorsNamingFileAndLine) {
       "fcsv_no_x.fcsv", "# Markups fiducial file version = 4.4\n# columns = label,y,z\na,1,2\n");
   expect_file_error([&] { read_fcsv(no_x); }, no_x, {"columns line (line 2)", "no column 'x'"});
 
-  const std::string bad_lock = write_test_file("fcsv_bad_lock.fcsv",
-                                               header + "1,1,2,3,0,0,0,1,1,1,maybe,a,,\n");
+  const std::string bad_lock =
+      write_test_file("fcsv_bad_lock.fcsv", header + "1,1,2,3,0,0,0,1,1,1,maybe,a,,\n");
   expect_file_error([&] { read_fcsv(bad_lock); }, bad_lock,
                     {"line 4", "lock must be 0 or 1", "'maybe'"});
 
-  const std::string ijk = write_test_file(
-      "fcsv_ijk.fcsv", std::string("# Markups fiducial file version = 4.4\n") +
-                           "# CoordinateSystem = 2\n" + kSlicer4Columns);
+  const std::string ijk =
+      write_test_file("fcsv_ijk.fcsv", std::string("# Markups fiducial file version = 4.4\n") +
+                                           "# CoordinateSystem = 2\n" + kSlicer4Columns);
   expect_file_error([&] { read_fcsv(ijk); }, ijk, {"line 2", "IJK"});
 
-  const std::string unknown_system = write_test_file(
-      "fcsv_unknown_system.fcsv",
-      "# Markups fiducial file version = 4.4\n# CoordinateSystem = XYZ\n");
+  const std::string unknown_system =
+      write_test_file("fcsv_unknown_system.fcsv",
+                      "# Markups fiducial file version = 4.4\n# CoordinateSystem = XYZ\n");
   expect_file_error([&] { read_fcsv(unknown_system); }, unknown_system,
                     {"line 2", "unknown coordinate system 'XYZ'"});
 }

@@ -73,12 +73,11 @@ TEST(PairCsv, WritesTheDocumentedHeader) {
 TEST(PointCsv, ReadsColumnsByNameInAnyOrderWithSpreadsheetQuirks) {
   // A UTF-8 byte order mark, CRLF, spaces around fields, upper-case names, a quoted label with
   // a comma and a doubled quote, a blank line.
-  const std::string path = write_test_file(
-      "points_quirks.csv",
-      "\xEF\xBB\xBF Label , Z,x ,  y\r\n"
-      "\"left, \"\"upper\"\" pole\" , 3.25 ,  -1e2,+4\r\n"
-      "\r\n"
-      "plain ,0,0.5,-0.5\r\n");
+  const std::string path = write_test_file("points_quirks.csv",
+                                           "\xEF\xBB\xBF Label , Z,x ,  y\r\n"
+                                           "\"left, \"\"upper\"\" pole\" , 3.25 ,  -1e2,+4\r\n"
+                                           "\r\n"
+                                           "plain ,0,0.5,-0.5\r\n");
   const std::vector<MarkerPoint> points = read_point_csv(path);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].label, "left, \"upper\" pole");
@@ -97,11 +96,11 @@ TEST(PointCsv, LabelAndLockedColumnsAreOptional) {
 }
 
 TEST(PairCsv, ReadsLockedFlagsAndAnyColumnOrder) {
-  const std::string path = write_test_file(
-      "pairs_order.csv",
-      "locked,target_z,target_y,target_x,label,template_z,template_y,template_x\n"
-      "1,6,5,4,a,3,2,1\n"
-      "0,-6,-5,-4,b,-3,-2,-1\n");
+  const std::string path =
+      write_test_file("pairs_order.csv",
+                      "locked,target_z,target_y,target_x,label,template_z,template_y,template_x\n"
+                      "1,6,5,4,a,3,2,1\n"
+                      "0,-6,-5,-4,b,-3,-2,-1\n");
   const std::vector<MarkerPair> pairs = read_pair_csv(path);
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].template_point, Eigen::Vector3d(1, 2, 3));
@@ -155,8 +154,7 @@ TEST(PointCsv, BrokenFilesGiveErrorsNamingFileAndLine) {
 
   const std::string too_few =
       write_test_file("points_too_few.csv", "x,y,z,label\n1,2,3,a\n4,5,6\n");
-  expect_file_error([&] { read_point_csv(too_few); }, too_few,
-                    {"line 3", "3 fields", "4 columns"});
+  expect_file_error([&] { read_point_csv(too_few); }, too_few, {"line 3", "3 fields", "4 columns"});
 
   const std::string too_many = write_test_file("points_too_many.csv", "x,y,z\r\n1,2,3,4\r\n");
   expect_file_error([&] { read_point_csv(too_many); }, too_many,
@@ -199,16 +197,16 @@ TEST(PairCsv, BrokenFilesGiveErrorsNamingFileAndLine) {
   expect_file_error([&] { read_pair_csv(point_layout); }, point_layout,
                     {"line 1", "unknown column 'x'"});
 
-  const std::string not_number = write_test_file(
-      "pairs_not_number.csv",
-      "template_x,template_y,template_z,target_x,target_y,target_z\n"
-      "1,2,3,4,5,6\n1,2,3,4,5,1.2.3\n");
+  const std::string not_number =
+      write_test_file("pairs_not_number.csv",
+                      "template_x,template_y,template_z,target_x,target_y,target_z\n"
+                      "1,2,3,4,5,6\n1,2,3,4,5,1.2.3\n");
   expect_file_error([&] { read_pair_csv(not_number); }, not_number,
                     {"line 3", "target_z is not a number", "'1.2.3'"});
 
-  const std::string wrong_count = write_test_file(
-      "pairs_wrong_count.csv",
-      "template_x,template_y,template_z,target_x,target_y,target_z\n1,2,3,4,5\n");
+  const std::string wrong_count =
+      write_test_file("pairs_wrong_count.csv",
+                      "template_x,template_y,template_z,target_x,target_y,target_z\n1,2,3,4,5\n");
   expect_file_error([&] { read_pair_csv(wrong_count); }, wrong_count,
                     {"line 2", "5 fields", "6 columns"});
 }
@@ -218,8 +216,11 @@ TEST(PointCsv, RefusesNonFiniteCoordinatesAndKeepsTheOldFile) {
   write_point_csv(path, {{"good", {1, 2, 3}, false}});
   const std::string before = test::read_whole_file(path);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  expect_file_error([&] { write_point_csv(path, {{"bad", {1, nan, 3}, false}}); }, path,
-                    {"point 1", "'bad'", "not a finite number"});
+  expect_file_error(
+      [&] {
+        write_point_csv(path, {{"bad", {1, nan, 3}, false}});
+      },
+      path, {"point 1", "'bad'", "not a finite number"});
   EXPECT_EQ(test::read_whole_file(path), before);
 }
 

@@ -139,9 +139,8 @@ std::string one_list(const std::string& markup_fields, const std::string& points
 
 TEST(MarkupsJson, RasFilesAreConvertedToLps) {
   const std::string path = write_test_file(
-      "ras.mrk.json",
-      one_list(R"("coordinateSystem": "RAS", )",
-               R"({"label": "a", "position": [43.3769, -4.5, 7]})"));
+      "ras.mrk.json", one_list(R"("coordinateSystem": "RAS", )",
+                               R"({"label": "a", "position": [43.3769, -4.5, 7]})"));
   const MarkerSet markers = read_markups_json(path);
   ASSERT_EQ(markers.icp.size(), 1u);
   EXPECT_EQ(markers.icp[0].position, Eigen::Vector3d(-43.3769, 4.5, 7));
@@ -160,9 +159,11 @@ TEST(MarkupsJson, MicrometreFilesAreConvertedToMillimetres) {
 std::string pair_file(const std::string& template_points, const std::string& scan_points) {
   return R"({"@schema": "x", "markups": [
     {"type": "Fiducial", "name": "from", "plasticfit": {"kind": "landmark-template"},
-     "controlPoints": [)" + template_points + R"(]},
+     "controlPoints": [)" +
+         template_points + R"(]},
     {"type": "Fiducial", "name": "to", "plasticfit": {"kind": "landmark-scan"},
-     "controlPoints": [)" + scan_points + "]}]}";
+     "controlPoints": [)" +
+         scan_points + "]}]}";
 }
 
 TEST(MarkupsJson, PairListsOfDifferentLengthsAreAnError) {
@@ -185,9 +186,8 @@ TEST(MarkupsJson, PairListWithoutItsPartnerIsAnError) {
 }
 
 TEST(MarkupsJson, TwoListsOfOnePairKindAreAnError) {
-  const std::string path = write_test_file(
-      "pairs_twice.mrk.json",
-      R"({"markups": [
+  const std::string path = write_test_file("pairs_twice.mrk.json",
+                                           R"({"markups": [
           {"type": "Fiducial", "plasticfit": {"kind": "landmark-scan"}, "controlPoints": []},
           {"type": "Fiducial", "plasticfit": {"kind": "landmark-scan"}, "controlPoints": []}]})");
   expect_file_error([&] { read_markups_json(path); }, path,
@@ -195,10 +195,10 @@ TEST(MarkupsJson, TwoListsOfOnePairKindAreAnError) {
 }
 
 TEST(MarkupsJson, DifferentPairLabelsWarnAndKeepTheTemplateLabel) {
-  const std::string path = write_test_file(
-      "pairs_labels.mrk.json",
-      pair_file(R"({"label": "from-1", "position": [1, 2, 3], "locked": true})",
-                R"({"label": "to-1", "position": [4, 5, 6]})"));
+  const std::string path =
+      write_test_file("pairs_labels.mrk.json",
+                      pair_file(R"({"label": "from-1", "position": [1, 2, 3], "locked": true})",
+                                R"({"label": "to-1", "position": [4, 5, 6]})"));
   std::vector<std::string> warnings;
   const MarkerSet markers = read_markups_json(path, warnings);
   ASSERT_EQ(markers.landmarks.size(), 1u);
@@ -212,9 +212,8 @@ TEST(MarkupsJson, DifferentPairLabelsWarnAndKeepTheTemplateLabel) {
 }
 
 TEST(MarkupsJson, NonPointMarkupsAreSkippedWithAWarning) {
-  const std::string path = write_test_file(
-      "with_line.mrk.json",
-      R"({"markups": [
+  const std::string path = write_test_file("with_line.mrk.json",
+                                           R"({"markups": [
           {"type": "Line", "name": "length",
            "controlPoints": [{"position": [0, 0, 0]}, {"position": [1, 1, 1]}]},
           {"type": "Fiducial", "controlPoints": [{"label": "p", "position": [1, 2, 3]}]}]})");
@@ -228,16 +227,15 @@ TEST(MarkupsJson, NonPointMarkupsAreSkippedWithAWarning) {
 }
 
 TEST(MarkupsJson, FileWithOnlyNonPointMarkupsIsAnError) {
-  const std::string path = write_test_file(
-      "only_roi.mrk.json", R"({"markups": [{"type": "ROI"}, {"type": "Curve"}]})");
+  const std::string path =
+      write_test_file("only_roi.mrk.json", R"({"markups": [{"type": "ROI"}, {"type": "Curve"}]})");
   expect_file_error([&] { read_markups_json(path); }, path,
                     {"no \"Fiducial\" point lists", "ROI, Curve"});
 }
 
 TEST(MarkupsJson, UnplacedPointsAreSkippedInIcpListsAndRefusedInPairLists) {
-  const std::string icp = write_test_file(
-      "unplaced_icp.mrk.json",
-      one_list("", R"({"label": "a", "position": [1, 2, 3]},
+  const std::string icp = write_test_file("unplaced_icp.mrk.json",
+                                          one_list("", R"({"label": "a", "position": [1, 2, 3]},
                       {"label": "b", "positionStatus": "undefined"})"));
   std::vector<std::string> warnings;
   EXPECT_EQ(read_markups_json(icp, warnings).icp.size(), 1u);
@@ -291,25 +289,24 @@ TEST(MarkupsJson, BrokenFilesGiveClearErrorsNamingTheFile) {
   expect_file_error([&] { read_markups_json(bad_lock); }, bad_lock,
                     {"\"locked\" must be true or false"});
 
-  const std::string unknown_kind = write_test_file(
-      "unknown_kind.mrk.json",
-      R"({"markups": [{"type": "Fiducial", "plasticfit": {"kind": "landmark"}}]})");
+  const std::string unknown_kind =
+      write_test_file("unknown_kind.mrk.json",
+                      R"({"markups": [{"type": "Fiducial", "plasticfit": {"kind": "landmark"}}]})");
   expect_file_error([&] { read_markups_json(unknown_kind); }, unknown_kind,
                     {"unknown plasticfit kind \"landmark\"", "landmark-template"});
 
   const std::string kind_on_line = write_test_file(
-      "kind_on_line.mrk.json",
-      R"({"markups": [{"type": "Line", "plasticfit": {"kind": "icp"}}]})");
+      "kind_on_line.mrk.json", R"({"markups": [{"type": "Line", "plasticfit": {"kind": "icp"}}]})");
   expect_file_error([&] { read_markups_json(kind_on_line); }, kind_on_line,
                     {"kind icp needs a \"Fiducial\" point list"});
 
-  const std::string bad_system = write_test_file(
-      "bad_system.mrk.json", one_list(R"("coordinateSystem": "IJK", )", ""));
+  const std::string bad_system =
+      write_test_file("bad_system.mrk.json", one_list(R"("coordinateSystem": "IJK", )", ""));
   expect_file_error([&] { read_markups_json(bad_system); }, bad_system,
                     {"unknown coordinateSystem 'IJK'"});
 
-  const std::string bad_units = write_test_file(
-      "bad_units.mrk.json", one_list(R"("coordinateUnits": "cm", )", ""));
+  const std::string bad_units =
+      write_test_file("bad_units.mrk.json", one_list(R"("coordinateUnits": "cm", )", ""));
   expect_file_error([&] { read_markups_json(bad_units); }, bad_units,
                     {"unsupported coordinateUnits \"cm\""});
 }

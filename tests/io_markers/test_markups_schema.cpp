@@ -39,8 +39,8 @@ Validation validate_against_slicer_schema(const std::string& file) {
   for (const std::string& path : {script, schema, file}) {
     EXPECT_EQ(path.find('\''), std::string::npos) << "cannot quote " << path;
   }
-  const std::string command = std::string("'") + PLASTICFIT_SCHEMA_PYTHON + "' '" + script +
-                              "' '" + schema + "' '" + file + "' 2>&1";
+  const std::string command = std::string("'") + PLASTICFIT_SCHEMA_PYTHON + "' '" + script + "' '" +
+                              schema + "' '" + file + "' 2>&1";
   Validation result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -158,8 +158,8 @@ INSTANTIATE_TEST_SUITE_P(Formats, SpaceHeader,
 
 TEST(MeshFileExtensions, ListsEveryFormat) {
   const std::vector<std::string> extensions = mesh_file_extensions();
-  for (const char* extension : {".obj", ".stl", ".ply", ".vtk", ".vtp", ".vtu", ".node", ".ele",
-                                ".veg"}) {
+  for (const char* extension :
+       {".obj", ".stl", ".ply", ".vtk", ".vtp", ".vtu", ".node", ".ele", ".veg"}) {
     EXPECT_NE(std::find(extensions.begin(), extensions.end(), extension), extensions.end())
         << extension;
   }

@@ -150,8 +150,8 @@ TEST_P(FailedWrite, LeavesThePreviousFileIntact) {
   EXPECT_EQ(read_after.vertices, read_before.vertices);
   EXPECT_EQ(read_after.triangles, read_before.triangles);
   EXPECT_EQ(read_after.tets, read_before.tets);
-  for (const auto& entry : std::filesystem::directory_iterator(
-           std::filesystem::path(path).parent_path())) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
     EXPECT_EQ(entry.path().filename().string().find("kept.tmp"), std::string::npos);
     EXPECT_EQ(entry.path().filename().string().find(std::string("kept") + GetParam() + ".tmp"),
               std::string::npos)

@@ -99,7 +99,9 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenObj{"two_corners.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", "line 3: a face needs"},
         BrokenObj{"garbage.obj", "<html><body>Not Found</body></html>\n",
                   "line 1: not an OBJ statement"},
-        BrokenObj{"binary.obj", "\x7f" "ELF\x02\x01\x01",
+        BrokenObj{"binary.obj",
+                  "\x7f"
+                  "ELF\x02\x01\x01",
                   "line 1: not an OBJ statement"},
         BrokenObj{"no_vertices.obj", "# nothing but a comment\n", "no vertices"}));
 

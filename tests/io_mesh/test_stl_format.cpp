@@ -52,8 +52,8 @@ std::string binary_stl(const std::string& header_start, const std::vector<float>
 
 TEST(StlReader, ReadsABinaryFileWhoseHeaderStartsWithSolid) {
   const std::string path = output_path("solid_header.stl");
-  write_bytes(path, binary_stl("solid exported by a CAD tool", {0, 0, 0, 1, 0, 0, 0, 1, 0,
-                                                                 1, 0, 0, 1, 1, 0, 0, 1, 0}));
+  write_bytes(path, binary_stl("solid exported by a CAD tool",
+                               {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}));
   const Mesh mesh = read_mesh(path);
   EXPECT_EQ(mesh.vertices.rows(), 4);
   Triangles triangles(2, 3);
@@ -82,8 +82,9 @@ TEST(StlReaderErrors, TruncatedBinaryNamesTheSizes) {
 
 TEST(StlReaderErrors, FacetWithFourVerticesNamesTheLine) {
   const std::string path = output_path("quad_facet.stl");
-  write_bytes(path, "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-                    "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n");
+  write_bytes(path,
+              "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+              "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n");
   expect_file_error([&] { read_mesh(path); }, path, "line 8: a facet has 4 vertices");
 }
 

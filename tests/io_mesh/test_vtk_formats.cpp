@@ -150,9 +150,10 @@ TEST(PlyReaderErrors, FaceReferringToAMissingVertexIsNamed) {
 
 TEST(PlyReaderErrors, HugeCountsInTheHeaderAreATruncatedFile) {
   const std::string path = output_path("huge_count.ply");
-  write_bytes(path, "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
-                    "property float x\nproperty float y\nproperty float z\nend_header\n"
-                    "0123456789ab");
+  write_bytes(path,
+              "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+              "property float x\nproperty float y\nproperty float z\nend_header\n"
+              "0123456789ab");
   expect_file_error([&] { read_mesh(path); }, path, "truncated PLY");
 }
 

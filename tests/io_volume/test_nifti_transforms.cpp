@@ -59,8 +59,8 @@ TEST(NiftiTransforms, DisagreeingQformIsOverruledByTheSformWithAWarning) {
   PatchedNifti copy(kAnatomical);
   copy.set_float(kQoffsetX, 35.0f);
   const Volume volume = read_volume(copy.write("disagreeing"));
-  test::expect_positions(volume, {{{0, 0, 0}, {-32.0, 40.0, -16.0}},
-                                  {{32, 40, 24}, {32.0, -40.0, 32.0}}}, 1e-6);
+  test::expect_positions(
+      volume, {{{0, 0, 0}, {-32.0, 40.0, -16.0}}, {{32, 40, 24}, {32.0, -40.0, 32.0}}}, 1e-6);
   ASSERT_EQ(volume.warnings.size(), 1u);
   EXPECT_NE(volume.warnings[0].find("disagree by up to 3 mm"), std::string::npos)
       << volume.warnings[0];
@@ -73,9 +73,11 @@ TEST(NiftiTransforms, ShearedSformFallsBackToTheQformWithAWarning) {
   PatchedNifti copy(kAnatomical);
   copy.set_float(kSrowX + 4, 0.5f);
   const Volume volume = read_volume(copy.write("sheared"));
-  test::expect_positions(volume, {{{0, 0, 0}, {-32.0, 40.0, -16.0}},
-                                  {{32, 40, 24}, {32.0, -40.0, 32.0}},
-                                  {{11, 20, 6}, {-10.0, 0.0, -4.0}}}, 1e-6);
+  test::expect_positions(volume,
+                         {{{0, 0, 0}, {-32.0, 40.0, -16.0}},
+                          {{32, 40, 24}, {32.0, -40.0, 32.0}},
+                          {{11, 20, 6}, {-10.0, 0.0, -4.0}}},
+                         1e-6);
   ASSERT_EQ(volume.warnings.size(), 1u);
   EXPECT_TRUE(any_warning_contains(volume, "sheared")) << volume.warnings[0];
   EXPECT_TRUE(any_warning_contains(volume, "using the qform"));

@@ -57,8 +57,7 @@ TEST(SliceStack, SortsAlongTheNormalOfAnyOrientation) {
 }
 
 TEST(SliceStack, CoincidentSlicesAreRefused) {
-  EXPECT_THROW(stack_slices({{0, 0, 0}, {0, 0, 0}}, kRow, kColumn, {1, 1}),
-               std::invalid_argument);
+  EXPECT_THROW(stack_slices({{0, 0, 0}, {0, 0, 0}}, kRow, kColumn, {1, 1}), std::invalid_argument);
 }
 
 TEST(SliceStack, NonOrthogonalOrientationIsRefused) {

@@ -46,7 +46,9 @@ TEST_F(MaterialPoints, InteriorPointsRoundTrip) {
     expect_valid_weights(e.point);
     EXPECT_EQ(e.distance, 0.0);
     EXPECT_LT(
-        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p).norm(), 1e-12);
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p)
+            .norm(),
+        1e-12);
     ++tested;
   }
   // Mesh vertices and tet centroids are inside too.
@@ -55,7 +57,9 @@ TEST_F(MaterialPoints, InteriorPointsRoundTrip) {
     const Embedding e = embedder.embed(p);
     EXPECT_EQ(e.distance, 0.0);
     EXPECT_LT(
-        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p).norm(), 1e-12);
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - p)
+            .norm(),
+        1e-12);
   }
 }
 
@@ -69,7 +73,9 @@ TEST_F(MaterialPoints, PositionFollowsTheDeformedMesh) {
   const Eigen::Vector3d t(10.0, -4.0, 2.5);
   const Vertices deformed = (mesh_->vertices * a.transpose()).rowwise() + t.transpose();
   EXPECT_LT(
-        (material_point_position(point, mesh_->tets, as_position_vector(deformed)) - (a * p + t)).norm(), 1e-12);
+      (material_point_position(point, mesh_->tets, as_position_vector(deformed)) - (a * p + t))
+          .norm(),
+      1e-12);
 }
 
 TEST_F(MaterialPoints, SurfacePointsSnapToTheBoundary) {
@@ -94,7 +100,9 @@ TEST_F(MaterialPoints, SurfacePointsSnapToTheBoundary) {
     expect_valid_weights(e.point);
     EXPECT_NEAR(e.distance, std::abs(offset), 1e-9);
     EXPECT_LT(
-        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - on).norm(), 1e-9);
+        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - on)
+            .norm(),
+        1e-9);
     // The snapped point lies on a boundary face: zero weight on the corner opposite it.
     bool on_boundary_face = false;
     for (const TetFace& f : faces) {
@@ -113,7 +121,9 @@ TEST_F(MaterialPoints, OutsidePointsGetTheClosestBoundaryPointAndItsDistance) {
   expect_valid_weights(e.point);
   EXPECT_NEAR(e.distance, 0.5 * kRadius, 1e-9);
   EXPECT_LT(
-        (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - vertex).norm(), 1e-9);
+      (material_point_position(e.point, mesh_->tets, as_position_vector(mesh_->vertices)) - vertex)
+          .norm(),
+      1e-9);
 
   const Embedding far = embedder.embed(Eigen::Vector3d(1000.0, 0.0, 0.0));
   EXPECT_GT(far.distance, 1000.0 - kRadius - 1e-9);

@@ -18,8 +18,8 @@ void expect_valid_tet_mesh_of(const Mesh& surface, const Mesh& mesh) {
   ASSERT_GT(mesh.tets.rows(), 0);
   ASSERT_GE(mesh.vertices.rows(), surface.vertices.rows());
   // The surface's vertices come first, bit-identical and in input order.
-  EXPECT_TRUE((mesh.vertices.topRows(surface.vertices.rows()).array() ==
-               surface.vertices.array()).all());
+  EXPECT_TRUE(
+      (mesh.vertices.topRows(surface.vertices.rows()).array() == surface.vertices.array()).all());
   // The boundary is exactly the input triangles, same order and orientation.
   EXPECT_TRUE((mesh.triangles.array() == surface.triangles.array()).all());
   EXPECT_EQ(tet_boundary_faces(mesh.tets).size(),
