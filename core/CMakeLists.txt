@@ -22,9 +22,12 @@ add_library(pf_core STATIC
   plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp
+  polar_decomposition.cpp
   principal_stretches.cpp
   rigid_pin.cpp
   self_intersections.cpp
+  similarity_alignment.cpp
+  similarity_transform.cpp
   stable_neo_hookean.cpp
   surface_closest_point.cpp
   surface_check.cpp

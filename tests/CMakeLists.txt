@@ -19,7 +19,7 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(dir core demo io_volume io_mesh io_markers fem meshing fit fit_job gauss_newton cli cli_simulate gui packaging)
+foreach(dir alignment core demo io_volume io_mesh io_markers fem meshing fit fit_job gauss_newton cli cli_simulate gui polar packaging)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
