@@ -80,4 +80,13 @@ std::vector<TetFace> boundary_face_tets(const Mesh& mesh) {
   return faces;
 }
 
+Triangles boundary_triangles(const Tetrahedra& tets) {
+  const std::vector<TetFace> faces = tet_boundary_faces(tets);
+  Triangles triangles(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    triangles.row(static_cast<Eigen::Index>(f)) = tet_face_vertices(tets, faces[f]).transpose();
+  }
+  return triangles;
+}
+
 }  // namespace pf

@@ -24,6 +24,9 @@ Eigen::Vector3i tet_face_vertices(const Tetrahedra& tets, const TetFace& face);
 // Faces that belong to exactly one tet, in the order tets and faces are visited.
 std::vector<TetFace> tet_boundary_faces(const Tetrahedra& tets);
 
+// The same faces as outward triangles (vertex indices), for a tet mesh without stored surface.
+Triangles boundary_triangles(const Tetrahedra& tets);
+
 // For each row of mesh.triangles, the tet face with the same three vertices. Throws
 // std::invalid_argument naming the first triangle that is not a boundary face of the tets.
 std::vector<TetFace> boundary_face_tets(const Mesh& mesh);

@@ -14,15 +14,6 @@ namespace pf::cli {
 
 namespace {
 
-Triangles boundary_triangles(const Tetrahedra& tets) {
-  const std::vector<TetFace> faces = tet_boundary_faces(tets);
-  Triangles triangles(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    triangles.row(static_cast<Eigen::Index>(f)) = tet_face_vertices(tets, faces[f]).transpose();
-  }
-  return triangles;
-}
-
 // Tet files written by PlasticFit carry their boundary triangles; others (.node, .veg) do not.
 // Markers and the written surface need the whole boundary, so a partial one is refused.
 void complete_boundary(Mesh& mesh, const std::string& path) {
