@@ -104,7 +104,7 @@ TEST(Fcsv, HeaderWithoutPointsIsAnEmptyList) {
 }
 
 TEST(Fcsv, BrokenFilesGiveErrorsNamingFileAndLine) {
-  const std::string missing = test::output_path("no_such_file.fcsv");
+  const std::string missing = test::absent_path("no_such_file.fcsv").string();
   expect_file_error([&] { read_fcsv(missing); }, missing, {"cannot open"});
 
   const std::string empty = write_test_file("fcsv_empty.fcsv", "");

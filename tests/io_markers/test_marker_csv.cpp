@@ -28,7 +28,7 @@ std::vector<MarkerPoint> awkward_points() {
 
 TEST(PointCsv, RoundTripIsBitIdentical) {
   const std::vector<MarkerPoint> points = awkward_points();
-  const std::string path = test::output_path("points_round_trip.csv");
+  const std::string path = test::absent_path("points_round_trip.csv").string();
   write_point_csv(path, points);
   const std::vector<MarkerPoint> read = read_point_csv(path);
   ASSERT_EQ(read.size(), points.size());
@@ -44,7 +44,7 @@ TEST(PairCsv, RoundTripIsBitIdentical) {
   for (const MarkerPoint& p : awkward_points()) {
     pairs.push_back({p.label, p.position, -2.0 * p.position.reverse(), p.locked});
   }
-  const std::string path = test::output_path("pairs_round_trip.csv");
+  const std::string path = test::absent_path("pairs_round_trip.csv").string();
   write_pair_csv(path, pairs);
   const std::vector<MarkerPair> read = read_pair_csv(path);
   ASSERT_EQ(read.size(), pairs.size());
@@ -57,15 +57,15 @@ TEST(PairCsv, RoundTripIsBitIdentical) {
 }
 
 TEST(PointCsv, WritesThePlainLayoutWhenNothingIsLocked) {
-  const std::string path = test::output_path("points_plain.csv");
+  const std::string path = test::absent_path("points_plain.csv").string();
   write_point_csv(path, {{"a", {1.5, -2, 0.1}, false}, {"b, c", {0, 0, 1e-5}, false}});
-  EXPECT_EQ(test::read_whole_file(path), "x,y,z,label\n1.5,-2,0.1,a\n0,0,1e-05,\"b, c\"\n");
+  EXPECT_EQ(test::read_text(path), "x,y,z,label\n1.5,-2,0.1,a\n0,0,1e-05,\"b, c\"\n");
 }
 
 TEST(PairCsv, WritesTheDocumentedHeader) {
-  const std::string path = test::output_path("pairs_plain.csv");
+  const std::string path = test::absent_path("pairs_plain.csv").string();
   write_pair_csv(path, {{"tip", {1, 2, 3}, {4, 5, 6}, false}});
-  EXPECT_EQ(test::read_whole_file(path),
+  EXPECT_EQ(test::read_text(path),
             "template_x,template_y,template_z,target_x,target_y,target_z,label\n"
             "1,2,3,4,5,6,tip\n");
 }
@@ -115,7 +115,7 @@ TEST(PointCsv, HeaderOnlyIsAnEmptyList) {
 }
 
 TEST(PointCsv, BrokenFilesGiveErrorsNamingFileAndLine) {
-  const std::string missing = test::output_path("no_such_points.csv");
+  const std::string missing = test::absent_path("no_such_points.csv").string();
   expect_file_error([&] { read_point_csv(missing); }, missing, {"cannot open"});
 
   const std::string empty = write_test_file("points_empty.csv", "");
@@ -182,7 +182,7 @@ TEST(PointCsv, LineNumbersCountLinesInsideQuotedLabels) {
 }
 
 TEST(PairCsv, BrokenFilesGiveErrorsNamingFileAndLine) {
-  const std::string missing = test::output_path("no_such_pairs.csv");
+  const std::string missing = test::absent_path("no_such_pairs.csv").string();
   expect_file_error([&] { read_pair_csv(missing); }, missing, {"cannot open"});
 
   const std::string empty = write_test_file("pairs_empty.csv", "");
@@ -212,16 +212,16 @@ TEST(PairCsv, BrokenFilesGiveErrorsNamingFileAndLine) {
 }
 
 TEST(PointCsv, RefusesNonFiniteCoordinatesAndKeepsTheOldFile) {
-  const std::string path = test::output_path("points_keep_old.csv");
+  const std::string path = test::absent_path("points_keep_old.csv").string();
   write_point_csv(path, {{"good", {1, 2, 3}, false}});
-  const std::string before = test::read_whole_file(path);
+  const std::string before = test::read_text(path);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   expect_file_error(
       [&] {
         write_point_csv(path, {{"bad", {1, nan, 3}, false}});
       },
       path, {"point 1", "'bad'", "not a finite number"});
-  EXPECT_EQ(test::read_whole_file(path), before);
+  EXPECT_EQ(test::read_text(path), before);
 }
 
 }  // namespace

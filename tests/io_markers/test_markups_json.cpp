@@ -27,7 +27,7 @@ void expect_same_pairs(const std::vector<MarkerPair>& read, const std::vector<Ma
 
 TEST(MarkupsJson, RoundTripIsIdentical) {
   const MarkerSet markers = example_markers();
-  const std::string path = test::output_path("round_trip.mrk.json");
+  const std::string path = test::absent_path("round_trip.mrk.json").string();
   write_markups_json(path, markers);
   std::vector<std::string> warnings;
   const MarkerSet read = read_markups_json(path, warnings);
@@ -43,15 +43,15 @@ TEST(MarkupsJson, RoundTripIsIdentical) {
 }
 
 TEST(MarkupsJson, EmptySetRoundTrips) {
-  const std::string path = test::output_path("empty_set.mrk.json");
+  const std::string path = test::absent_path("empty_set.mrk.json").string();
   write_markups_json(path, MarkerSet{});
   EXPECT_TRUE(read_markups_json(path).empty());
 }
 
 TEST(MarkupsJson, WritesLpsMillimetreFiducialListsTaggedWithTheirKind) {
-  const std::string path = test::output_path("kinds.mrk.json");
+  const std::string path = test::absent_path("kinds.mrk.json").string();
   write_markups_json(path, example_markers());
-  const nlohmann::json document = nlohmann::json::parse(test::read_whole_file(path));
+  const nlohmann::json document = nlohmann::json::parse(test::read_text(path));
   const std::vector<std::string> kinds = {"landmark-template", "landmark-scan", "icp",
                                           "attachment-template", "attachment-target"};
   const std::vector<std::size_t> counts = {3, 3, 3, 2, 2};
@@ -250,7 +250,7 @@ TEST(MarkupsJson, UnplacedPointsAreSkippedInIcpListsAndRefusedInPairLists) {
 }
 
 TEST(MarkupsJson, BrokenFilesGiveClearErrorsNamingTheFile) {
-  const std::string missing = test::output_path("no_such_file.mrk.json");
+  const std::string missing = test::absent_path("no_such_file.mrk.json").string();
   expect_file_error([&] { read_markups_json(missing); }, missing, {"cannot open"});
 
   const std::string empty = write_test_file("empty.mrk.json", "");
@@ -312,19 +312,19 @@ TEST(MarkupsJson, BrokenFilesGiveClearErrorsNamingTheFile) {
 }
 
 TEST(MarkupsJson, RefusesNonFinitePositionsAndKeepsTheOldFile) {
-  const std::string path = test::output_path("keep_old.mrk.json");
+  const std::string path = test::absent_path("keep_old.mrk.json").string();
   write_markups_json(path, example_markers());
-  const std::string before = test::read_whole_file(path);
+  const std::string before = test::read_text(path);
   MarkerSet bad = example_markers();
   bad.attachments[1].target.y() = std::numeric_limits<double>::infinity();
   expect_file_error([&] { write_markups_json(path, bad); }, path,
                     {"attachment 2 ('bone')", "not a finite number"});
-  EXPECT_EQ(test::read_whole_file(path), before);
+  EXPECT_EQ(test::read_text(path), before);
 }
 
 TEST(MarkupsJson, RefusesLabelsThatAreNotUtf8) {
   // E.g. a Latin-1 label from an old .fcsv: JSON text must be UTF-8.
-  const std::string path = test::output_path("latin1_label.mrk.json");
+  const std::string path = test::absent_path("latin1_label.mrk.json").string();
   MarkerSet markers;
   markers.icp = {{"M\xfcller", {1, 2, 3}, false}};
   expect_file_error([&] { write_markups_json(path, markers); }, path, {"not valid UTF-8"});

@@ -53,7 +53,7 @@ Validation validate_against_slicer_schema(const std::string& file) {
 }
 
 TEST(MarkupsSchema, WrittenFileIsValidAgainstSlicerSchema) {
-  const std::string path = test::output_path("schema_all_kinds.mrk.json");
+  const std::string path = test::absent_path("schema_all_kinds.mrk.json").string();
   write_markups_json(path, test::example_markers());
   const Validation validation = validate_against_slicer_schema(path);
   EXPECT_EQ(validation.exit_code, 0) << validation.output;
@@ -61,7 +61,7 @@ TEST(MarkupsSchema, WrittenFileIsValidAgainstSlicerSchema) {
 }
 
 TEST(MarkupsSchema, WrittenEmptySetIsValidAgainstSlicerSchema) {
-  const std::string path = test::output_path("schema_empty.mrk.json");
+  const std::string path = test::absent_path("schema_empty.mrk.json").string();
   write_markups_json(path, MarkerSet{});
   const Validation validation = validate_against_slicer_schema(path);
   EXPECT_EQ(validation.exit_code, 0) << validation.output;

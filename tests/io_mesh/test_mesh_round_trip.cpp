@@ -7,14 +7,14 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::cube_of_five_tets;
 using test::octahedron;
-using test::output_path;
 
 Vertices as_floats(const Vertices& vertices) { return vertices.cast<float>().cast<double>(); }
 
 Mesh write_and_read(const std::string& name, const Mesh& mesh) {
-  const std::string path = output_path(name);
+  const std::string path = absent_path(name).string();
   write_mesh(path, mesh);
   return read_mesh(path);
 }
@@ -85,11 +85,11 @@ TEST_P(BoundaryRoundTrip, KeepsTheBoundaryTrianglesOfATetMesh) {
 INSTANTIATE_TEST_SUITE_P(Formats, BoundaryRoundTrip, ::testing::Values(".vtu", ".vtk"));
 
 TEST(TetGenRoundTrip, WritesBothFilesOfThePairOneBased) {
-  const std::string ele = output_path("pair.ele");
-  const std::string node = output_path("pair.node");
+  const std::string ele = absent_path("pair.ele").string();
+  const std::string node = absent_path("pair.node").string();
   write_mesh(ele, cube_of_five_tets());
-  const std::string nodes = test::read_bytes(node);
-  const std::string elements = test::read_bytes(ele);
+  const std::string nodes = test::read_text(node);
+  const std::string elements = test::read_text(ele);
   EXPECT_NE(nodes.find("SPACE=LPS"), std::string::npos);
   EXPECT_NE(nodes.find("\n8 3 0 0\n1 "), std::string::npos) << nodes;
   EXPECT_NE(elements.find("\n5 4 0\n1 2 3 5 8\n"), std::string::npos) << elements;
@@ -148,9 +148,9 @@ TEST(VtpRoundTrip, KeepsPerTriangleCellData) {
 class SpaceHeader : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SpaceHeader, MarksTheFileAsLps) {
-  const std::string path = output_path(std::string("space") + GetParam());
+  const std::string path = absent_path(std::string("space") + GetParam()).string();
   write_mesh(path, cube_of_five_tets());
-  EXPECT_NE(test::read_bytes(path).find("SPACE=LPS"), std::string::npos);
+  EXPECT_NE(test::read_text(path).find("SPACE=LPS"), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, SpaceHeader,
@@ -166,7 +166,7 @@ TEST(MeshFileExtensions, ListsEveryFormat) {
 }
 
 TEST(ReadMesh, AcceptsUpperCaseExtensions) {
-  const std::string path = output_path("upper.OBJ");
+  const std::string path = absent_path("upper.OBJ").string();
   write_mesh(path, octahedron());
   EXPECT_EQ(read_mesh(path).vertices, octahedron().vertices);
 }

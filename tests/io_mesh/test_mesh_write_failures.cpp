@@ -1,5 +1,6 @@
 // Files that cannot be read or written: the error names the file, and a failed write never
 // replaces a good file.
+#include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 #include "mesh_test_support.h"
 
@@ -13,24 +14,24 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::expect_file_error;
-using test::output_path;
 
 TEST(ReadMeshErrors, MissingFileIsNamed) {
-  const std::string path = output_path("does_not_exist.obj");
+  const std::string path = absent_path("does_not_exist.obj").string();
   expect_file_error([&] { read_mesh(path); }, path, "cannot open: No such file or directory");
 }
 
 TEST(ReadMeshErrors, UnknownExtensionIsNamed) {
-  const std::string path = output_path("mesh.off");
-  test::write_bytes(path, "OFF\n");
+  const std::string path = absent_path("mesh.off").string();
+  test::write_text(path, "OFF\n");
   expect_file_error([&] { read_mesh(path); }, path, "unknown mesh file extension '.off'");
   expect_file_error([&] { write_mesh(path, test::octahedron()); }, path,
                     "unknown mesh file extension '.off'");
 }
 
 TEST(ReadMeshErrors, DirectoryIsNotAMesh) {
-  const std::string path = output_path("folder.obj");
+  const std::string path = absent_path("folder.obj").string();
   std::filesystem::create_directories(path);
   expect_file_error([&] { read_mesh(path); }, path, "is a directory");
   std::filesystem::remove(path);
@@ -39,8 +40,8 @@ TEST(ReadMeshErrors, DirectoryIsNotAMesh) {
 class EmptyFile : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EmptyFile, IsReportedAsEmpty) {
-  const std::string path = output_path(std::string("empty") + GetParam());
-  test::write_bytes(path, "");
+  const std::string path = absent_path(std::string("empty") + GetParam()).string();
+  test::write_text(path, "");
   expect_file_error([&] { read_mesh(path); }, path, "the file is empty");
 }
 
@@ -49,7 +50,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, EmptyFile,
                                            ".ele", ".veg"));
 
 TEST(WriteMeshErrors, MissingDirectoryIsNamed) {
-  const std::string path = output_path("no_such_folder") + "/mesh.obj";
+  const std::string path = absent_path("no_such_folder").string() + "/mesh.obj";
   expect_file_error([&] { write_mesh(path, test::octahedron()); }, path, "cannot create");
 }
 
@@ -72,7 +73,7 @@ TEST(WriteMeshErrors, DevFullFailsCleanlyAndStaysADevice) {
 }
 
 TEST(WriteMeshErrors, NeverReplacesSomethingThatIsNotARegularFile) {
-  const std::string path = output_path("pipe.obj");
+  const std::string path = absent_path("pipe.obj").string();
   ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
   expect_file_error([&] { write_mesh(path, test::octahedron()); }, path, "not a regular file");
   EXPECT_TRUE(std::filesystem::is_fifo(path));
@@ -80,7 +81,7 @@ TEST(WriteMeshErrors, NeverReplacesSomethingThatIsNotARegularFile) {
 }
 
 TEST(WriteMeshErrors, InvalidMeshesAreRefused) {
-  const std::string path = output_path("invalid.vtu");
+  const std::string path = absent_path("invalid.vtu").string();
   Mesh nan = test::octahedron();
   nan.vertices(2, 1) = std::numeric_limits<double>::quiet_NaN();
   expect_file_error([&] { write_mesh(path, nan); }, path, "NaN");
@@ -135,9 +136,9 @@ Mesh large_mesh() {
 class FailedWrite : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FailedWrite, LeavesThePreviousFileIntact) {
-  const std::string path = output_path(std::string("kept") + GetParam());
+  const std::string path = absent_path(std::string("kept") + GetParam()).string();
   write_mesh(path, test::cube_of_five_tets());
-  const std::string before = test::read_bytes(path);
+  const std::string before = test::read_text(path);
   const Mesh read_before = read_mesh(path);
   ASSERT_LT(before.size(), 4000u);
   {
@@ -145,7 +146,7 @@ TEST_P(FailedWrite, LeavesThePreviousFileIntact) {
     // The error names the file that failed: for TetGen, possibly the .ele of the pair.
     EXPECT_THROW(write_mesh(path, large_mesh()), FileError);
   }
-  EXPECT_EQ(test::read_bytes(path), before);
+  EXPECT_EQ(test::read_text(path), before);
   const Mesh read_after = read_mesh(path);
   EXPECT_EQ(read_after.vertices, read_before.vertices);
   EXPECT_EQ(read_after.triangles, read_before.triangles);

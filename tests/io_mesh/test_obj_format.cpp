@@ -7,13 +7,13 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::expect_file_error;
-using test::output_path;
-using test::write_bytes;
+using test::write_text;
 
 Mesh read_obj_text(const std::string& name, const std::string& text) {
-  const std::string path = output_path(name);
-  write_bytes(path, text);
+  const std::string path = absent_path(name).string();
+  write_text(path, text);
   return read_mesh(path);
 }
 
@@ -64,9 +64,9 @@ TEST(ObjReader, DropsTextureCoordinatesWhenSomeFacesHaveNone) {
 }
 
 TEST(ObjReader, ReadsTheSpaceCommentItWrote) {
-  const std::string path = output_path("space_comment.obj");
+  const std::string path = absent_path("space_comment.obj").string();
   write_mesh(path, test::octahedron());
-  EXPECT_EQ(test::read_bytes(path).rfind("# PlasticFit mesh\n# SPACE=LPS\nv ", 0), 0u);
+  EXPECT_EQ(test::read_text(path).rfind("# PlasticFit mesh\n# SPACE=LPS\nv ", 0), 0u);
   EXPECT_EQ(read_mesh(path).vertices, test::octahedron().vertices);
 }
 
@@ -79,8 +79,8 @@ struct BrokenObj {
 class ObjReaderErrors : public ::testing::TestWithParam<BrokenObj> {};
 
 TEST_P(ObjReaderErrors, NameTheFileTheLineAndTheProblem) {
-  const std::string path = output_path(GetParam().name);
-  write_bytes(path, GetParam().text);
+  const std::string path = absent_path(GetParam().name).string();
+  write_text(path, GetParam().text);
   expect_file_error([&] { read_mesh(path); }, path, GetParam().problem);
 }
 

@@ -10,9 +10,9 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::expect_file_error;
-using test::output_path;
-using test::write_bytes;
+using test::write_text;
 
 const char* const kTwoFacets =
     "solid two\n"
@@ -25,8 +25,8 @@ const char* const kTwoFacets =
     "endsolid two\n";
 
 TEST(StlReader, MergesEqualCornersInOrderOfFirstAppearance) {
-  const std::string path = output_path("two_facets.stl");
-  write_bytes(path, kTwoFacets);
+  const std::string path = absent_path("two_facets.stl").string();
+  write_text(path, kTwoFacets);
   const Mesh mesh = read_mesh(path);
   Vertices vertices(4, 3);
   vertices << 0, 0, 0, 1.5, 0, 0, 0, 2.25, 0, 1.5, 2.25, 0;
@@ -51,9 +51,9 @@ std::string binary_stl(const std::string& header_start, const std::vector<float>
 }
 
 TEST(StlReader, ReadsABinaryFileWhoseHeaderStartsWithSolid) {
-  const std::string path = output_path("solid_header.stl");
-  write_bytes(path, binary_stl("solid exported by a CAD tool",
-                               {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}));
+  const std::string path = absent_path("solid_header.stl").string();
+  write_text(path, binary_stl("solid exported by a CAD tool",
+                              {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}));
   const Mesh mesh = read_mesh(path);
   EXPECT_EQ(mesh.vertices.rows(), 4);
   Triangles triangles(2, 3);
@@ -62,53 +62,53 @@ TEST(StlReader, ReadsABinaryFileWhoseHeaderStartsWithSolid) {
 }
 
 TEST(StlWriter, WritesABinaryHeaderThatDoesNotLookLikeAscii) {
-  const std::string path = output_path("header.stl");
+  const std::string path = absent_path("header.stl").string();
   write_mesh(path, test::octahedron());
-  const std::string data = test::read_bytes(path);
+  const std::string data = test::read_text(path);
   ASSERT_EQ(data.size(), 84u + 50u * 8u);
   EXPECT_NE(data.substr(0, 5), "solid");
   EXPECT_NE(data.substr(0, 80).find("SPACE=LPS"), std::string::npos);
 }
 
 TEST(StlReaderErrors, TruncatedBinaryNamesTheSizes) {
-  const std::string good = output_path("to_truncate.stl");
+  const std::string good = absent_path("to_truncate.stl").string();
   write_mesh(good, test::octahedron());
-  const std::string path = output_path("truncated.stl");
-  write_bytes(path, test::read_bytes(good).substr(0, 84 + 50 * 5 + 17));
+  const std::string path = absent_path("truncated.stl").string();
+  write_text(path, test::read_text(good).substr(0, 84 + 50 * 5 + 17));
   expect_file_error([&] { read_mesh(path); }, path,
                     "truncated binary STL: the header announces 8 triangles (484 bytes) but the "
                     "file has 351 bytes");
 }
 
 TEST(StlReaderErrors, FacetWithFourVerticesNamesTheLine) {
-  const std::string path = output_path("quad_facet.stl");
-  write_bytes(path,
-              "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-              "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n");
+  const std::string path = absent_path("quad_facet.stl").string();
+  write_text(path,
+             "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+             "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n");
   expect_file_error([&] { read_mesh(path); }, path, "line 8: a facet has 4 vertices");
 }
 
 TEST(StlReaderErrors, GarbageInAnAsciiFileNamesTheLine) {
-  const std::string path = output_path("garbage_ascii.stl");
-  write_bytes(path, "solid g\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\n");
+  const std::string path = absent_path("garbage_ascii.stl").string();
+  write_text(path, "solid g\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\n");
   expect_file_error([&] { read_mesh(path); }, path, "line 4: expected a number, found 'zero'");
 }
 
 TEST(StlReaderErrors, ShortTextIsNeitherAsciiNorBinary) {
-  const std::string path = output_path("short.stl");
-  write_bytes(path, "hello\n");
+  const std::string path = absent_path("short.stl").string();
+  write_text(path, "hello\n");
   expect_file_error([&] { read_mesh(path); }, path, "too short for a binary STL");
 }
 
 TEST(StlReaderErrors, LongTextIsNeitherAsciiNorBinary) {
-  const std::string path = output_path("text.stl");
-  write_bytes(path, std::string(200, 'x'));
+  const std::string path = absent_path("text.stl").string();
+  write_text(path, std::string(200, 'x'));
   expect_file_error([&] { read_mesh(path); }, path, "STL");
 }
 
 TEST(StlReaderErrors, AsciiFileWithoutFacetsHasNoVertices) {
-  const std::string path = output_path("no_facets.stl");
-  write_bytes(path, "solid nothing\nendsolid nothing\n");
+  const std::string path = absent_path("no_facets.stl").string();
+  write_text(path, "solid nothing\nendsolid nothing\n");
   expect_file_error([&] { read_mesh(path); }, path, "no vertices");
 }
 

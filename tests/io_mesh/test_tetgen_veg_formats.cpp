@@ -7,9 +7,9 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::expect_file_error;
-using test::output_path;
-using test::write_bytes;
+using test::write_text;
 
 const char* const kZeroBasedNodes =
     "# a tetrahedron and its mirror, numbered from 0\n"
@@ -21,10 +21,10 @@ const char* const kZeroBasedNodes =
     "4 0.0 0.0 -1.0 7.5 1\n";
 
 TEST(TetGenReader, ReadsZeroBasedFilesWithAttributesAndMarkersFromEitherFile) {
-  const std::string node = output_path("zero_based.node");
-  const std::string ele = output_path("zero_based.ele");
-  write_bytes(node, kZeroBasedNodes);
-  write_bytes(ele, "2 4 1\n0 0 1 2 3 -1\n1 0 2 1 4 -1\n");
+  const std::string node = absent_path("zero_based.node").string();
+  const std::string ele = absent_path("zero_based.ele").string();
+  write_text(node, kZeroBasedNodes);
+  write_text(ele, "2 4 1\n0 0 1 2 3 -1\n1 0 2 1 4 -1\n");
   Tetrahedra tets(2, 4);
   tets << 0, 1, 2, 3, 0, 2, 1, 4;
   for (const std::string& path : {node, ele}) {
@@ -36,40 +36,40 @@ TEST(TetGenReader, ReadsZeroBasedFilesWithAttributesAndMarkersFromEitherFile) {
 }
 
 TEST(TetGenReader, KeepsTheCornersOfTenNodeTets) {
-  const std::string node = output_path("quadratic.node");
-  write_bytes(node, "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
-  write_bytes(output_path("quadratic.ele"), "1 10 0\n1 1 2 3 4 1 2 3 4 1 2\n");
+  const std::string node = absent_path("quadratic.node").string();
+  write_text(node, "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
+  write_text(absent_path("quadratic.ele").string(), "1 10 0\n1 1 2 3 4 1 2 3 4 1 2\n");
   EXPECT_EQ(read_mesh(node).tets, (Tetrahedra(1, 4) << 0, 1, 2, 3).finished());
 }
 
 TEST(TetGenReaderErrors, ElementReferringToAMissingNodeNamesTheEleFileAndLine) {
-  const std::string node = output_path("missing_node.node");
-  const std::string ele = output_path("missing_node.ele");
-  write_bytes(node, kZeroBasedNodes);
-  write_bytes(ele, "2 4 0\n0 0 1 2 3\n1 0 2 1 5\n");
+  const std::string node = absent_path("missing_node.node").string();
+  const std::string ele = absent_path("missing_node.ele").string();
+  write_text(node, kZeroBasedNodes);
+  write_text(ele, "2 4 0\n0 0 1 2 3\n1 0 2 1 5\n");
   expect_file_error([&] { read_mesh(node); }, ele,
                     "line 3: tetrahedron 1 refers to node 5, but the nodes are numbered 0..4");
 }
 
 TEST(TetGenReaderErrors, MissingPartnerFileIsNamed) {
-  const std::string node = output_path("lonely.node");
-  const std::string ele = output_path("lonely.ele");
-  write_bytes(node, kZeroBasedNodes);
+  const std::string node = absent_path("lonely.node").string();
+  const std::string ele = absent_path("lonely.ele").string();
+  write_text(node, kZeroBasedNodes);
   expect_file_error([&] { read_mesh(node); }, ele, "cannot open");
 }
 
 TEST(TetGenReaderErrors, NodesOutOfSequenceNameTheLine) {
-  const std::string node = output_path("sequence.node");
-  write_bytes(node, "3 3 0 0\n1 0 0 0\n2 1 0 0\n4 0 1 0\n");
-  write_bytes(output_path("sequence.ele"), "1 4 0\n1 1 2 3 3\n");
+  const std::string node = absent_path("sequence.node").string();
+  write_text(node, "3 3 0 0\n1 0 0 0\n2 1 0 0\n4 0 1 0\n");
+  write_text(absent_path("sequence.ele").string(), "1 4 0\n1 1 2 3 3\n");
   expect_file_error([&] { read_mesh(node); }, node,
                     "line 4: node number 4 out of sequence (expected 3)");
 }
 
 TEST(TetGenReaderErrors, TooFewNodesForTheHeader) {
-  const std::string node = output_path("few.node");
-  write_bytes(node, "4 3 0 0\n1 0 0 0\n2 1 0 0\n");
-  write_bytes(output_path("few.ele"), "1 4 0\n1 1 2 3 4\n");
+  const std::string node = absent_path("few.node").string();
+  write_text(node, "4 3 0 0\n1 0 0 0\n2 1 0 0\n");
+  write_text(absent_path("few.ele").string(), "1 4 0\n1 1 2 3 4\n");
   expect_file_error([&] { read_mesh(node); }, node, "the file ends after 2 of 4 nodes");
 }
 
@@ -83,8 +83,8 @@ const char* const kVegWithMaterial =
     "*REGION\nallElements, muscle\n";
 
 TEST(VegReader, ReadsVerticesAndTetsAndSkipsMaterialsAndRegions) {
-  const std::string path = output_path("with_material.veg");
-  write_bytes(path, kVegWithMaterial);
+  const std::string path = absent_path("with_material.veg").string();
+  write_text(path, kVegWithMaterial);
   const Mesh mesh = read_mesh(path);
   EXPECT_EQ(mesh.vertices.rows(), 5);
   EXPECT_EQ(mesh.vertices.row(1), Eigen::RowVector3d(1, 0, 0));
@@ -100,8 +100,8 @@ struct BrokenVeg {
 class VegReaderErrors : public ::testing::TestWithParam<BrokenVeg> {};
 
 TEST_P(VegReaderErrors, NameTheFileTheLineAndTheProblem) {
-  const std::string path = output_path(GetParam().name);
-  write_bytes(path, GetParam().text);
+  const std::string path = absent_path(GetParam().name).string();
+  write_text(path, GetParam().text);
   expect_file_error([&] { read_mesh(path); }, path, GetParam().problem);
 }
 
@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(TetOnlyFormats, RefuseASurface) {
   for (const char* name : {"surface.veg", "surface.node", "surface.ele"}) {
-    const std::string path = output_path(name);
+    const std::string path = absent_path(name).string();
     expect_file_error([&] { write_mesh(path, test::octahedron()); }, path,
                       "holds tetrahedral meshes only");
   }

@@ -1,5 +1,6 @@
 // PLY, legacy VTK, VTP and VTU through VTK: other writers' cell types, and broken files that
 // must give a FileError without VTK printing to the terminal.
+#include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 #include "mesh_test_support.h"
 
@@ -16,13 +17,13 @@
 namespace pf {
 namespace {
 
+using test::absent_path;
 using test::expect_file_error;
-using test::output_path;
-using test::write_bytes;
+using test::write_text;
 
 Mesh read_text_file_as_mesh(const std::string& name, const std::string& text) {
-  const std::string path = output_path(name);
-  write_bytes(path, text);
+  const std::string path = absent_path(name).string();
+  write_text(path, text);
   return read_mesh(path);
 }
 
@@ -66,8 +67,8 @@ const char* const kHexahedronVtu =
     "</Piece></UnstructuredGrid></VTKFile>\n";
 
 TEST(VtuReaderErrors, UnsupportedCellTypeIsNamed) {
-  const std::string path = output_path("hexahedron.vtu");
-  write_bytes(path, kHexahedronVtu);
+  const std::string path = absent_path("hexahedron.vtu").string();
+  write_text(path, kHexahedronVtu);
   expect_file_error([&] { read_mesh(path); }, path, "cell 0 is a vtkHexahedron");
 }
 
@@ -79,8 +80,8 @@ struct BrokenVtkFile {
 class VtkReaderErrors : public ::testing::TestWithParam<BrokenVtkFile> {};
 
 TEST_P(VtkReaderErrors, GiveAFileErrorAndPrintNothing) {
-  const std::string path = output_path(GetParam().name);
-  write_bytes(path, GetParam().text);
+  const std::string path = absent_path(GetParam().name).string();
+  write_text(path, GetParam().text);
   ::testing::internal::CaptureStderr();
   ::testing::internal::CaptureStdout();
   expect_file_error([&] { read_mesh(path); }, path, "");
@@ -103,11 +104,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenVtkFile{"no_header.ply", "these are not the bytes of a PLY file\n"}));
 
 TEST(VtuReaderErrors, TruncatedFileGivesAFileError) {
-  const std::string good = output_path("to_truncate.vtu");
+  const std::string good = absent_path("to_truncate.vtu").string();
   write_mesh(good, test::cube_of_five_tets());
-  const std::string data = test::read_bytes(good);
-  const std::string path = output_path("truncated.vtu");
-  write_bytes(path, data.substr(0, data.size() / 2));
+  const std::string data = test::read_text(good);
+  const std::string path = absent_path("truncated.vtu").string();
+  write_text(path, data.substr(0, data.size() / 2));
   ::testing::internal::CaptureStderr();
   expect_file_error([&] { read_mesh(path); }, path, "");
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
@@ -117,12 +118,12 @@ TEST(VtuReaderErrors, TruncatedFileGivesAFileError) {
 class TruncatedFile : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TruncatedFile, GivesAFileErrorAndPrintsNothing) {
-  const std::string good = output_path(std::string("to_truncate") + GetParam());
+  const std::string good = absent_path(std::string("to_truncate") + GetParam()).string();
   write_mesh(good, test::cube_of_five_tets());
-  const std::string data = test::read_bytes(good);
+  const std::string data = test::read_text(good);
   for (const std::size_t size : {data.size() * 9 / 10, data.size() / 2, data.size() / 5}) {
-    const std::string path = output_path(std::string("truncated") + GetParam());
-    write_bytes(path, data.substr(0, size));
+    const std::string path = absent_path(std::string("truncated") + GetParam()).string();
+    write_text(path, data.substr(0, size));
     ::testing::internal::CaptureStderr();
     expect_file_error([&] { read_mesh(path); }, path, "");
     EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
@@ -136,31 +137,30 @@ const char* const kAsciiPlyHeader =
     "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
 
 TEST(PlyReaderErrors, TruncatedAsciiBodyIsNamed) {
-  const std::string path = output_path("truncated_ascii.ply");
-  write_bytes(path, std::string(kAsciiPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2\n");
+  const std::string path = absent_path("truncated_ascii.ply").string();
+  write_text(path, std::string(kAsciiPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2\n");
   expect_file_error([&] { read_mesh(path); }, path, "line 6: expected a number");
 }
 
 TEST(PlyReaderErrors, FaceReferringToAMissingVertexIsNamed) {
-  const std::string path = output_path("missing_vertex.ply");
-  write_bytes(path,
-              std::string(kAsciiPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 9\n");
+  const std::string path = absent_path("missing_vertex.ply").string();
+  write_text(path, std::string(kAsciiPlyHeader) + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 9\n");
   expect_file_error([&] { read_mesh(path); }, path, "refer to vertex 9");
 }
 
 TEST(PlyReaderErrors, HugeCountsInTheHeaderAreATruncatedFile) {
-  const std::string path = output_path("huge_count.ply");
-  write_bytes(path,
-              "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
-              "property float x\nproperty float y\nproperty float z\nend_header\n"
-              "0123456789ab");
+  const std::string path = absent_path("huge_count.ply").string();
+  write_text(path,
+             "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+             "property float x\nproperty float y\nproperty float z\nend_header\n"
+             "0123456789ab");
   expect_file_error([&] { read_mesh(path); }, path, "truncated PLY");
 }
 
 TEST(VtpWriter, RefusesATetMeshWithoutBoundary) {
   Mesh cube = test::cube_of_five_tets();
   cube.triangles.resize(0, 3);
-  const std::string path = output_path("no_boundary.vtp");
+  const std::string path = absent_path("no_boundary.vtp").string();
   expect_file_error([&] { write_mesh(path, cube); }, path, "holds surfaces only");
 }
 
@@ -175,10 +175,10 @@ std::string space_field_of(const std::string& path) {
 }
 
 TEST(XmlWriters, MarkTheFileAsLpsInTheFieldData) {
-  const std::string vtu = output_path("space.vtu");
+  const std::string vtu = absent_path("space.vtu").string();
   write_mesh(vtu, test::cube_of_five_tets());
   EXPECT_EQ(space_field_of<vtkXMLUnstructuredGridReader>(vtu), "LPS");
-  const std::string vtp = output_path("space.vtp");
+  const std::string vtp = absent_path("space.vtp").string();
   write_mesh(vtp, test::octahedron());
   EXPECT_EQ(space_field_of<vtkXMLPolyDataReader>(vtp), "LPS");
 }

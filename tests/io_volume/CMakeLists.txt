@@ -7,5 +7,5 @@ pf_add_gtest(test_io_volume
     test_dicom_files.cpp
     test_slice_stack.cpp
     test_bad_inputs.cpp
-  LIBS pf_io_volume ZLIB::ZLIB
+  LIBS pf_io_volume pf_test_support ZLIB::ZLIB
   LABELS io_volume)

@@ -1,6 +1,7 @@
 // Broken or unsuitable inputs give a FileError naming the path and the problem, never a crash.
 #include "io/file_error.h"
 #include "io/volume/volume_reader.h"
+#include "tests/support/file_errors.h"
 #include "volume_test_files.h"
 
 #include <gtest/gtest.h>
@@ -15,14 +16,7 @@ namespace fs = std::filesystem;
 
 // Reads `path`, expecting a FileError for that path whose problem mentions `problem`.
 void expect_file_error(const std::string& path, const std::string& problem) {
-  try {
-    read_volume(path);
-    ADD_FAILURE() << path << " was read";
-  } catch (const FileError& e) {
-    EXPECT_EQ(e.path(), path);
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
-    EXPECT_NE(e.problem().find(problem), std::string::npos) << e.what();
-  }
+  test::expect_file_error([&] { read_volume(path); }, path, problem);
 }
 
 TEST(BadInputs, TruncatedDicom) {

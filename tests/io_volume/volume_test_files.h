@@ -1,30 +1,17 @@
 #pragma once
-// Test helpers: paths into the shared data, scratch folders and byte-level file copies.
+// Test helpers for the volume readers: byte-level copies of the shared scans and expected voxel
+// positions. Paths into the shared data and each test's scratch folder come from tests/support.
 #include "core/volume.h"
+#include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
 
 #include <array>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 namespace pf::test {
-
-inline std::string shared_data(const std::string& relative) {
-  return std::string(PLASTICFIT_SHARED_DATA) + "/" + relative;
-}
-
-// A fresh, empty folder under the test output folder.
-inline std::filesystem::path fresh_folder(const std::string& name) {
-  const std::filesystem::path folder =
-      std::filesystem::path(PLASTICFIT_TEST_OUTPUT) / "io_volume" / name;
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
 
 // The bytes of a file, decompressed when it is gzip (zlib reads plain files unchanged).
 inline std::vector<unsigned char> file_bytes(const std::string& path) {
@@ -37,17 +24,6 @@ inline std::vector<unsigned char> file_bytes(const std::string& path) {
     bytes.insert(bytes.end(), chunk, chunk + count);
   gzclose(file);
   return bytes;
-}
-
-inline void write_bytes(const std::filesystem::path& path,
-                        const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-}
-
-inline void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
 }
 
 struct VoxelPosition {

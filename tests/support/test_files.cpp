@@ -36,9 +36,20 @@ std::string write_text(const fs::path& path, const std::string& contents) {
   return path.string();
 }
 
+void write_bytes(const fs::path& path, const std::vector<unsigned char>& bytes) {
+  fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string shared_data(const std::string& relative) {
+  return std::string(PLASTICFIT_SHARED_DATA) + "/" + relative;
 }
 
 }  // namespace pf::test

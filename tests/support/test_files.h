@@ -3,6 +3,7 @@
 // in parallel.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace pf::test {
 
@@ -20,7 +21,13 @@ std::filesystem::path absent_path(const std::string& name);
 // Writes `contents` byte for byte, creating the parent folders; returns the path as a string.
 std::string write_text(const std::filesystem::path& path, const std::string& contents);
 
+// Writes `bytes` as they are, creating the parent folders.
+void write_bytes(const std::filesystem::path& path, const std::vector<unsigned char>& bytes);
+
 // The bytes of the file; empty when it cannot be read.
 std::string read_text(const std::filesystem::path& path);
+
+// `relative` under the shared test data (/work/shared/data, ../shared/data from the source root).
+std::string shared_data(const std::string& relative);
 
 }  // namespace pf::test
