@@ -1,6 +1,7 @@
 // Single DICOM files in every transfer syntax of the shared data.
 #include "io/file_error.h"
 #include "io/volume/volume_reader.h"
+#include "tests/support/file_errors.h"
 #include "volume_test_files.h"
 
 #include <gtest/gtest.h>
@@ -64,14 +65,8 @@ TEST(DicomFiles, UndecodablePixelDataNamesTheTransferSyntax) {
   std::fill(start, start + 4, 0);
   const std::string path = (test::fresh_folder("broken_j2k") / "broken.dcm").string();
   test::write_bytes(path, bytes);
-  try {
-    read_volume(path);
-    FAIL() << "expected FileError";
-  } catch (const FileError& e) {
-    EXPECT_EQ(e.path(), path);
-    EXPECT_NE(e.problem().find("1.2.840.10008.1.2.4.90"), std::string::npos) << e.what();
-    EXPECT_NE(e.problem().find("JPEG 2000"), std::string::npos) << e.what();
-  }
+  test::expect_file_error([&] { read_volume(path); }, path,
+                          {"1.2.840.10008.1.2.4.90", "JPEG 2000"});
 }
 
 // MR_small in three other transfer syntaxes holds the same pixels.

@@ -1,8 +1,8 @@
 // Which NIfTI transform is used, on synthetic variants of the real files made by patching header
 // fields (offsets from the NIfTI-1 standard) in a scratch copy.
-#include "io/file_error.h"
 #include "io/volume/nifti_header.h"
 #include "io/volume/volume_reader.h"
+#include "tests/support/file_errors.h"
 #include "volume_test_files.h"
 
 #include <gtest/gtest.h>
@@ -88,14 +88,7 @@ TEST(NiftiTransforms, ShearedSformWithoutQformIsAnErrorNamingTheFile) {
   copy.set_float(kSrowX + 4, 0.5f);
   copy.set_int16(kQformCode, 0);
   const std::string path = copy.write("sheared_no_qform");
-  try {
-    read_volume(path);
-    FAIL() << "expected FileError";
-  } catch (const FileError& e) {
-    EXPECT_EQ(e.path(), path);
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
-    EXPECT_NE(e.problem().find("no usable transform"), std::string::npos) << e.what();
-  }
+  test::expect_file_error([&] { read_volume(path); }, path, "no usable transform");
 }
 
 // Both codes 0: NIfTI's ANALYZE-style method, pixdim (4, 4, 5) in RAS, no offset; in LPS
@@ -135,13 +128,7 @@ TEST(NiftiHeader, FourDimensionalFileIsAnErrorNamingTheFile) {
   copy.set_int16(kDim0, 4);
   copy.set_int16(kDim4, 2);
   const std::string path = copy.write("four_d");
-  try {
-    read_volume(path);
-    FAIL() << "expected FileError";
-  } catch (const FileError& e) {
-    EXPECT_EQ(e.path(), path);
-    EXPECT_NE(e.problem().find("2 volumes"), std::string::npos) << e.what();
-  }
+  test::expect_file_error([&] { read_volume(path); }, path, "2 volumes");
 }
 
 TEST(NiftiHeader, SingleVolumeInFourDimensionsIsRead) {
@@ -158,13 +145,7 @@ TEST(NiftiHeader, Nifti2IsRejectedClearly) {
   std::memcpy(bytes.data(), &nifti2, 4);
   const std::string path = (test::fresh_folder("nifti2") / "image.nii").string();
   test::write_bytes(path, bytes);
-  try {
-    read_volume(path);
-    FAIL() << "expected FileError";
-  } catch (const FileError& e) {
-    EXPECT_EQ(e.path(), path);
-    EXPECT_NE(e.problem().find("NIfTI-2"), std::string::npos) << e.what();
-  }
+  test::expect_file_error([&] { read_volume(path); }, path, "NIfTI-2");
 }
 
 }  // namespace
