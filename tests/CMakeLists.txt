@@ -19,10 +19,13 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(dir alignment core demo io_volume io_mesh io_markers fem meshing fit fit_job gauss_newton cli cli_simulate gui polar packaging)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+# Every test folder with a CMakeLists.txt is picked up, so adding a suite touches no shared list.
+file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+  CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+list(SORT test_dirs)
+foreach(file ${test_dirs})
+  get_filename_component(dir "${file}" DIRECTORY)
+  if(NOT dir STREQUAL "support")
     add_subdirectory(${dir})
   endif()
 endforeach()
-
-add_subdirectory(bench)
