@@ -4,6 +4,8 @@ add_library(pf_core STATIC
   aabb_tree.cpp
   attachment_springs.cpp
   binary_mask.cpp
+  contact_region.cpp
+  contact_separation.cpp
   box_tet_mesh.cpp
   brent_minimizer.cpp
   conjugate_gradient.cpp
@@ -19,6 +21,7 @@ add_library(pf_core STATIC
   mesh.cpp
   marker_rows.cpp
   mesh_topology.cpp
+  penetration_detection.cpp
   plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp
