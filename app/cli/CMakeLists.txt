@@ -16,6 +16,7 @@ add_executable(plasticfit-cli
   mesh_command.cpp
   output_folder.cpp
   plastic_strain_input.cpp
+  separate_command.cpp
   simulate_command.cpp
   surface_command.cpp
   template_loading.cpp

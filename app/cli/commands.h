@@ -21,4 +21,8 @@ void add_simulate_command(CLI::App& app);
 // and fit.log in OUTDIR. Exit code 2 when cancelled (Ctrl-C) or diverged, result written.
 void add_fit_command(CLI::App& app);
 
+// `separate MESH_A MESH_B [MESH_C ...] [--fixed BONE]... [--rings K] -o OUTDIR`: removes the
+// overlaps between fitted muscles and against bones; exit code 2 when overlaps remain.
+void add_separate_command(CLI::App& app);
+
 }  // namespace pf::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   pf::cli::add_fit_command(app);
   pf::cli::add_info_command(app);
   pf::cli::add_mesh_command(app);
+  pf::cli::add_separate_command(app);
   pf::cli::add_simulate_command(app);
   pf::cli::add_surface_command(app);
   try {

@@ -3,3 +3,7 @@ pf_add_gtest(test_separation
   SOURCES separation_cases.cpp test_contact_separation.cpp
   LIBS pf_core pf_test_support
   LABELS separation)
+pf_add_gtest(test_separate_cli
+  SOURCES separation_cases.cpp test_separate_command.cpp
+  LIBS pf_core pf_io_mesh nlohmann_json::nlohmann_json pf_test_support
+  LABELS separation cli)
