@@ -32,9 +32,19 @@ struct Body {
   std::unique_ptr<SurfaceClosestPoints> closest;
   std::vector<char> on_surface;
   std::vector<char> ever_moved;  // per tet
+  Vertices normals;              // unit, area-weighted, per surface vertex (zero elsewhere)
 
   void refresh() {
     surface = std::make_unique<ClosedSurface>(x, input->triangles);
+    normals = Vertices::Zero(x.rows(), 3);
+    const Triangles& f = input->triangles;
+    for (Eigen::Index t = 0; t < f.rows(); ++t) {
+      const Eigen::RowVector3d n =
+          (x.row(f(t, 1)) - x.row(f(t, 0))).cross(x.row(f(t, 2)) - x.row(f(t, 0)));
+      for (int k = 0; k < 3; ++k) normals.row(f(t, k)) += n;
+    }
+    for (Eigen::Index v = 0; v < x.rows(); ++v)
+      if (normals.row(v).norm() > 0.0) normals.row(v).normalize();
     closest->update(Eigen::VectorXd(as_position_vector(x)));
   }
 };
@@ -259,10 +269,18 @@ ContactStep::Contact ContactStep::contacts() {
         const double distance = (q - p).norm();
         const bool inside = surface.contains(p);
         const double gap = inside ? -distance : distance;
-        // Off a bone, along the closest-point direction: at the bone's edges and corners that is
-        // where the gap is measured, and a facet's normal would make the contact chatter. Between
-        // muscles the face normal, which does not swing sideways where the surfaces cross.
-        if (is_bone(other) && distance > 1e-9 * gap_) normal = (inside ? q - p : p - q) / distance;
+        // The direction of the push. Off a bone, the closest-point direction: at the bone's edges
+        // and corners that is where the gap is measured, where a facet's normal would make the
+        // contact chatter. Between muscles the bisector of the two surfaces' normals, the same
+        // for the vertices of either side, so that where the surfaces cross at an angle the two
+        // sides are not sheared against each other.
+        Eigen::Vector3d direction = normal;
+        if (is_bone(other)) {
+          if (distance > 1e-9 * gap_) direction = (inside ? q - p : p - q) / distance;
+        } else {
+          const Eigen::Vector3d bisector = normal - body.normals.row(v).transpose();
+          if (bisector.norm() > 1e-6) direction = bisector.normalized();
+        }
         const auto key = std::make_tuple(organ, v, other);
         // A little beyond the gap, so that surfaces held at the gap by an earlier step (the
         // springs leave them a hair short of it) stay in contact.
@@ -271,12 +289,14 @@ ContactStep::Contact ContactStep::contacts() {
         if (gap < 0.9 * gap_) out.short_of_gap = true;
         // Share of the push taken by p: half each when both sides move (same material).
         const double share = p_free && q_spring ? 0.5 : (p_free ? 1.0 : 0.0);
-        const Eigen::Vector3d contact = p + share * (q - p);
+        // Apart by the gap along the push direction; tangentially each point stays where it is
+        // (the next contact iteration lets it slide).
+        const double shortfall = gap_ - (p - q).dot(direction);
         if (p_free) {
-          out.springs.push_back(spring_at_vertex(organ, v, contact + share * gap_ * normal));
+          out.springs.push_back(spring_at_vertex(organ, v, p + share * shortfall * direction));
         }
         if (q_spring) {
-          q_spring->target = contact - (1.0 - share) * gap_ * normal;
+          q_spring->target = q - (1.0 - share) * shortfall * direction;
           out.springs.push_back(*q_spring);
         }
       }

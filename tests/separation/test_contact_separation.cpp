@@ -100,8 +100,8 @@ TEST(ContactRegion, GrowsByRingsOfVertexNeighboursAndFreesOnlyInnerVertices) {
   EXPECT_THROW(n.grown_region(seed, -1), std::invalid_argument);
 }
 
-TEST(ContactSeparation, PushesTwoOverlappingSpindlesApartLocally) {
-  const double overlap = 2.0;
+void expect_local_separation(double overlap) {
+  SCOPED_TRACE("overlap " + std::to_string(overlap) + " mm");
   const Mesh a = spindle_beside(0.0);
   const Mesh b = spindle_beside(test::overlapping_axis_distance(overlap));
   ASSERT_GT(surface_points_inside(a, b), 0);
@@ -144,6 +144,10 @@ TEST(ContactSeparation, PushesTwoOverlappingSpindlesApartLocally) {
     EXPECT_GT(m.after.min_dihedral_degrees, 0.5 * m.before.min_dihedral_degrees);
   }
   EXPECT_GT(p.min_dihedral_after, 0.0);
+}
+
+TEST(ContactSeparation, PushesTwoOverlappingSpindlesApartLocally) {
+  for (const double overlap : {1.0, 2.0, 3.0}) expect_local_separation(overlap);
 }
 
 TEST(ContactSeparation, SeparatesAChainOfThreeOneAfterAnother) {
