@@ -5,13 +5,18 @@
 // of each mesh held as Dirichlet boundary) pushes the surfaces apart to a small gap. Elasticity
 // is the stable neo-Hookean model with each muscle's input shape as its rest shape.
 //
-// Contact is resolved by an outer loop over contact sets: every surface vertex inside another
-// organ or closer to it than the gap is paired with its closest point there; the two are pulled
-// by stiff zero-length springs to the points that put them one gap apart, half way each when
-// both can move (same material on both sides), all the way when the other side is a bone or
-// held. The equilibrium (Newton, CHOLMOD, no inverted tet ever accepted) is solved, closest
-// points recomputed, and the loop repeats until no vertex is inside and the contact set is
+// Contact is resolved by an outer loop over contact sets: every surface vertex of a muscle inside
+// another organ or closer to it than the gap is paired with its closest point there; the two are
+// pulled by stiff zero-length springs to points one gap apart along the push direction (the
+// bisector of the two surfaces' normals between muscles, the closest-point direction off a
+// bone), half way each when both can move (same material on both sides), all the way when the
+// other side is a bone or held; tangentially each point keeps its place for that iteration. The
+// equilibrium (Newton, CHOLMOD, no inverted tet ever accepted) is solved, closest points are
+// recomputed, and the loop repeats until no vertex is short of the gap and the contact set is
 // stable. A vertex once in contact stays in contact, so the surfaces end up touching at the gap.
+// Bones are handled one-sidedly (muscle vertices off the bone): a bone vertex can still poke
+// between muscle vertices where the bone is curved more sharply than the muscle's mesh resolves
+// (its sagitta over a muscle edge exceeds the gap); the after-figures report it.
 #include "core/mesh.h"
 #include "core/tet_quality.h"
 
