@@ -1,3 +1,4 @@
+add_subdirectory(fit_job)
 add_subdirectory(cli)
 if(PLASTICFIT_BUILD_GUI)
   add_subdirectory(gui)

@@ -9,18 +9,13 @@ target_link_libraries(pf_mask_surface PUBLIC pf_core PRIVATE VTK::CommonCore VTK
 add_executable(plasticfit-cli
   main.cpp
   fit_command.cpp
-  fit_outputs.cpp
   sigint_cancel.cpp
   info_command.cpp
-  marker_embedding.cpp
   mesh_command.cpp
-  output_folder.cpp
-  plastic_strain_input.cpp
   simulate_command.cpp
   surface_command.cpp
-  template_loading.cpp
 )
-target_link_libraries(plasticfit-cli PRIVATE pf_core pf_io_volume pf_io_mesh pf_io_markers
+target_link_libraries(plasticfit-cli PRIVATE pf_core pf_fit_job pf_io_volume pf_io_mesh pf_io_markers
   pf_io_case pf_mask_surface CLI11::CLI11 nlohmann_json::nlohmann_json pf_warnings)
 install(TARGETS plasticfit-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(plasticfit-cli PRIVATE PLASTICFIT_VERSION="${PROJECT_VERSION}")

@@ -3,11 +3,11 @@
 // writes the best result so far; so does a diverging fit. Exit code 0: finished; 1: bad input;
 // 2: cancelled or diverged (result written).
 #include "app/cli/commands.h"
-#include "app/cli/fit_outputs.h"
-#include "app/cli/marker_embedding.h"
-#include "app/cli/plastic_strain_input.h"
+#include "app/fit_job/fit_outputs.h"
+#include "app/fit_job/marker_embedding.h"
+#include "app/fit_job/plastic_strain_input.h"
 #include "app/cli/sigint_cancel.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/template_loading.h"
 #include "core/embedded_surface.h"
 #include "core/plastic_fit.h"
 #include "io/file_error.h"

@@ -1,6 +1,6 @@
 // `mesh SURFACE -o OUT.vtu`: the tetrahedral mesh of a closed template surface (TetGen).
 #include "app/cli/commands.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/template_loading.h"
 #include "core/tet_mesher.h"
 #include "core/tet_quality.h"
 #include "io/mesh/mesh_io.h"

@@ -2,10 +2,10 @@
 // the forward problem (paper Eq. 4). The template takes a given plastic strain and settles into
 // static equilibrium under its attachment springs: the ground truth that fits are tested on.
 #include "app/cli/commands.h"
-#include "app/cli/marker_embedding.h"
-#include "app/cli/output_folder.h"
-#include "app/cli/plastic_strain_input.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/marker_embedding.h"
+#include "app/fit_job/output_folder.h"
+#include "app/fit_job/plastic_strain_input.h"
+#include "app/fit_job/template_loading.h"
 #include "core/attachment_springs.h"
 #include "core/elastic_model.h"
 #include "core/equilibrium_solver.h"

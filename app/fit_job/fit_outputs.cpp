@@ -1,11 +1,11 @@
-#include "app/cli/fit_outputs.h"
+#include "app/fit_job/fit_outputs.h"
 
-#include "app/cli/output_folder.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/output_folder.h"
+#include "app/fit_job/template_loading.h"
 #include "core/principal_stretches.h"
 #include "io/mesh/mesh_io.h"
 
-namespace pf::cli {
+namespace pf {
 
 FitOutputFiles prepare_fit_output_dir(const std::string& dir) {
   const std::vector<std::string> paths = prepare_output_files(
@@ -39,4 +39,4 @@ void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
   write_fit_report(files.report, run);
 }
 
-}  // namespace pf::cli
+}  // namespace pf

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace pf::cli {
+namespace pf {
 
 struct FitOutputFiles {
   std::string surface, tet_mesh, report, log, high_resolution;
@@ -28,4 +28,4 @@ Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result);
 void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
                        const EmbeddedSurface* high_resolution);
 
-}  // namespace pf::cli
+}  // namespace pf

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace pf::cli {
+namespace pf {
 
 // Points marked on a surface sit on the boundary up to round-off and the marking tool's
 // precision; farther than this fraction of the template's size outside is a mistake (another
@@ -21,4 +21,4 @@ std::vector<MaterialPoint> embed_template_points(const std::vector<MarkerPair>& 
                                                  const MaterialPointEmbedder& embedder,
                                                  double tolerance, const std::string& source);
 
-}  // namespace pf::cli
+}  // namespace pf

@@ -1,4 +1,4 @@
-#include "app/cli/template_loading.h"
+#include "app/fit_job/template_loading.h"
 
 #include "core/mesh_topology.h"
 #include "core/surface_check.h"
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace pf::cli {
+namespace pf {
 
 namespace {
 
@@ -86,4 +86,4 @@ Mesh template_surface(const Mesh& tet_mesh, const Vertices& vertices) {
   return surface;
 }
 
-}  // namespace pf::cli
+}  // namespace pf

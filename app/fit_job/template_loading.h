@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-namespace pf::cli {
+namespace pf {
 
 // The tet mesh of a closed surface read from `path`. A surface whose triangles all face inwards
 // is flipped, with a note on `notes`. The surface's vertices come first, in their order, and its
@@ -28,4 +28,4 @@ Mesh load_template_tet_mesh(const std::string& path, const TetMeshOptions& optio
 // vertices first, so for a meshed surface this is that surface, in its own vertex order.
 Mesh template_surface(const Mesh& tet_mesh, const Vertices& vertices);
 
-}  // namespace pf::cli
+}  // namespace pf

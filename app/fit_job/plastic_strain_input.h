@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace pf::cli {
+namespace pf {
 
 // Six numbers separated by spaces or commas. Throws std::invalid_argument naming `option` for
 // another count, a word that is not a finite number, or an Fp that is not positive definite.
@@ -20,4 +20,4 @@ Vector6d parse_plastic_strain(const std::string& text, const std::string& option
 Eigen::VectorXd read_plastic_strain_field(const std::string& path, const Tetrahedra& template_tets,
                                           const std::string& template_path);
 
-}  // namespace pf::cli
+}  // namespace pf

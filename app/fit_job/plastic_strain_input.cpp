@@ -1,4 +1,4 @@
-#include "app/cli/plastic_strain_input.h"
+#include "app/fit_job/plastic_strain_input.h"
 
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace pf::cli {
+namespace pf {
 
 namespace {
 
@@ -104,4 +104,4 @@ Eigen::VectorXd read_plastic_strain_field(const std::string& path, const Tetrahe
   return s;
 }
 
-}  // namespace pf::cli
+}  // namespace pf

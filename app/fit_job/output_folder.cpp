@@ -1,4 +1,4 @@
-#include "app/cli/output_folder.h"
+#include "app/fit_job/output_folder.h"
 
 #include "io/atomic_file.h"
 #include "io/file_error.h"
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-namespace pf::cli {
+namespace pf {
 
 std::vector<std::string> prepare_output_files(const std::string& dir,
                                               std::initializer_list<const char*> names) {
@@ -25,4 +25,4 @@ std::vector<std::string> prepare_output_files(const std::string& dir,
   return paths;
 }
 
-}  // namespace pf::cli
+}  // namespace pf

@@ -1,9 +1,9 @@
-#include "app/cli/marker_embedding.h"
+#include "app/fit_job/marker_embedding.h"
 
 #include <sstream>
 #include <stdexcept>
 
-namespace pf::cli {
+namespace pf {
 
 std::vector<MaterialPoint> embed_template_points(const std::vector<MarkerPair>& pairs,
                                                  const MaterialPointEmbedder& embedder,
@@ -27,4 +27,4 @@ std::vector<MaterialPoint> embed_template_points(const std::vector<MarkerPair>& 
   return points;
 }
 
-}  // namespace pf::cli
+}  // namespace pf

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-namespace pf::cli {
+namespace pf {
 
 // The paths of `names` inside `dir`, in the same order. Throws FileError when the folder cannot
 // be created or one of the files exists and is not a regular file.
 std::vector<std::string> prepare_output_files(const std::string& dir,
                                               std::initializer_list<const char*> names);
 
-}  // namespace pf::cli
+}  // namespace pf
