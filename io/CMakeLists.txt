@@ -7,3 +7,4 @@ add_subdirectory(volume)   # ITK/GDCM: NIfTI and DICOM
 add_subdirectory(mesh)     # VTK's IO modules and our own parsers
 add_subdirectory(markers)  # Slicer markups, .fcsv, CSV
 add_subdirectory(fit_case) # fit cases and their reports
+add_subdirectory(project)  # projects and their autosave journal
