@@ -1,0 +1,66 @@
+#pragma once
+// The edits the app makes to a project, as data: what the autosave journal records and replays.
+// One edit per user action (a marker placed, moved, renamed, deleted, markers imported, settings
+// changed); anything rarer (an organ or bone added, a template or scan changed) is recorded as
+// the whole project.
+#include "io/project/project.h"
+
+#include <cstddef>
+#include <string>
+#include <variant>
+
+namespace pf {
+
+enum class MarkerKind { landmark, icp, attachment };
+
+// An ICP marker is a MarkerPoint; a landmark or attachment a MarkerPair.
+using Marker = std::variant<MarkerPoint, MarkerPair>;
+
+// Placed (or pasted, or a delete undone): `marker` becomes number `index` of its kind, the ones
+// from there on move up by one.
+struct InsertMarker {
+  std::string organ;
+  MarkerKind kind = MarkerKind::icp;
+  std::size_t index = 0;
+  Marker marker;
+};
+
+// Moved, renamed, locked or unlocked: marker `index` of its kind becomes `marker`.
+struct ReplaceMarker {
+  std::string organ;
+  MarkerKind kind = MarkerKind::icp;
+  std::size_t index = 0;
+  Marker marker;
+};
+
+struct RemoveMarker {
+  std::string organ;
+  MarkerKind kind = MarkerKind::icp;
+  std::size_t index = 0;
+};
+
+// Imported, cleared or reordered: the organ's markers of every kind become `markers`.
+struct SetMarkers {
+  std::string organ;
+  MarkerSet markers;
+};
+
+struct SetOrganSettings {
+  std::string organ;
+  FitSettings settings;
+};
+
+// Anything else: the whole project, markers included, becomes `project`.
+struct SetProject {
+  Project project;
+};
+
+using ProjectEdit = std::variant<InsertMarker, ReplaceMarker, RemoveMarker, SetMarkers,
+                                 SetOrganSettings, SetProject>;
+
+// Applies `edit` to `project`. Throws std::invalid_argument (and leaves `project` as it was)
+// for an organ that is not there, an index out of range, or an ICP marker given as a pair or a
+// landmark/attachment as a point.
+void apply_edit(Project& project, const ProjectEdit& edit);
+
+}  // namespace pf

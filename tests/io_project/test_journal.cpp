@@ -1,0 +1,267 @@
+// The autosave journal: edits replay onto the project as last saved, a torn last record is
+// skipped with a warning, a project never saved restores too, a full disk fails clearly without
+// spoiling the journal, and kill -9 loses at most the edit being written.
+#include "io/file_error.h"
+#include "io/project/journal.h"
+#include "io/project/project.h"
+#include "tests/io_project/project_test_case.h"
+#include "tests/support/file_errors.h"
+#include "tests/support/test_files.h"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expect_file_error;
+using test::fresh_folder;
+using test::read_text;
+
+// The edits of a marking session, applied to `project` as the app would and journalled.
+void mark(Project& project, ProjectJournal& journal) {
+  const std::vector<ProjectEdit> edits = {
+      InsertMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"placed", {1, 2, 3}, false}},
+      ReplaceMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"moved", {1.5, 2, 3.25}, false}},
+      RemoveMarker{"biceps", MarkerKind::landmark, 0},
+      InsertMarker{"triceps longus", MarkerKind::attachment, 0,
+                   MarkerPair{"bone", {0, 1, 2}, {0, 1, 2.5}, true}},
+      SetOrganSettings{"triceps longus", [] {
+                         FitSettings s;
+                         s.max_iterations_per_stage = 3;
+                         return s;
+                       }()}};
+  for (const ProjectEdit& edit : edits) {
+    apply_edit(project, edit);
+    journal.append(edit);
+  }
+}
+
+TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
+  const fs::path dir = fresh_folder("replay");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+  EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
+  mark(project, journal);
+
+  ASSERT_TRUE(journal_has_unsaved_edits(journal_path_for(file)));
+  const RestoredProject restored = restore_from_journal(journal_path_for(file));
+  EXPECT_EQ(restored.project_path, file);
+  EXPECT_EQ(restored.edits, 5u);
+  EXPECT_TRUE(restored.warnings.empty());
+  test::expect_same_project(project, restored.project);
+  EXPECT_EQ(restored.project.organs[0].markers.icp[1].position, Eigen::Vector3d(1.5, 2, 3.25));
+  EXPECT_EQ(restored.project.organs[1].settings.max_iterations_per_stage, 3);
+
+  save_project(file, project);
+  journal.restart(file);
+  EXPECT_FALSE(journal_has_unsaved_edits(journal_path_for(file)));
+  test::expect_same_project(project, read_project(file));
+}
+
+TEST(ProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
+  const fs::path dir = fresh_folder("torn");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const std::string path = journal_path_for(file);
+  {
+    ProjectJournal journal = ProjectJournal::start(path, file);
+    mark(project, journal);
+  }
+  // A sixth record cut short by the crash.
+  std::ofstream(path, std::ios::app) << R"({"edit":"insert_marker","organ":"bic)";
+
+  const RestoredProject restored = restore_from_journal(path);
+  EXPECT_EQ(restored.edits, 5u);
+  ASSERT_EQ(restored.warnings.size(), 1u);
+  EXPECT_NE(restored.warnings[0].find("line 7 is a torn record"), std::string::npos);
+  test::expect_same_project(project, restored.project);
+
+  // Marking goes on after the restore: the torn tail is cut off, not built upon.
+  ProjectJournal resumed = ProjectJournal::resume(path);
+  const ProjectEdit more = RemoveMarker{"biceps", MarkerKind::icp, 0};
+  apply_edit(project, more);
+  resumed.append(more);
+  const RestoredProject again = restore_from_journal(path);
+  EXPECT_EQ(again.edits, 6u);
+  EXPECT_TRUE(again.warnings.empty());
+  test::expect_same_project(project, again.project);
+}
+
+TEST(ProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
+  const fs::path dir = fresh_folder("bad_line");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const std::string path = journal_path_for(file);
+  {
+    ProjectJournal journal = ProjectJournal::start(path, file);
+    mark(project, journal);
+  }
+  std::ofstream(path, std::ios::app)
+      << "{\"edit\": \"paint\"}\n"
+      << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":0})"
+      << "\n";
+  const RestoredProject restored = restore_from_journal(path);
+  EXPECT_EQ(restored.edits, 5u);
+  ASSERT_EQ(restored.warnings.size(), 1u);
+  EXPECT_NE(restored.warnings[0].find("line 7 is not an edit (unknown edit 'paint'); the edits "
+                                      "after it are not replayed"),
+            std::string::npos);
+  ProjectJournal resumed = ProjectJournal::resume(path);
+  const ProjectEdit more = SetMarkers{"triceps longus", {}};
+  apply_edit(project, more);
+  resumed.append(more);
+  const RestoredProject again = restore_from_journal(path);
+  EXPECT_EQ(again.edits, 6u);
+  EXPECT_TRUE(again.warnings.empty());
+  test::expect_same_project(project, again.project);
+}
+
+TEST(ProjectJournal, RestoresAProjectNeverSaved) {
+  const fs::path dir = fresh_folder("new");
+  const std::string autosave = (dir / "autosave" / "untitled.journal").string();
+  fs::create_directories(dir / "autosave");
+  ProjectJournal journal = ProjectJournal::start(autosave, "");
+  Project project;
+  const Project with_organs = test::project_in(dir);
+  const ProjectEdit created = SetProject{with_organs};
+  apply_edit(project, created);
+  journal.append(created);
+  mark(project, journal);
+
+  const RestoredProject restored = restore_from_journal(autosave);
+  EXPECT_TRUE(restored.project_path.empty());
+  EXPECT_EQ(restored.edits, 6u);
+  EXPECT_TRUE(restored.warnings.empty());
+  test::expect_same_project(project, restored.project);
+
+  // The first save moves the journal beside the project.
+  const std::string file = (dir / "first.plasticfit").string();
+  save_project(file, project);
+  journal.restart(file);
+  EXPECT_EQ(journal.path(), journal_path_for(file));
+  EXPECT_FALSE(fs::exists(autosave));
+  EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
+}
+
+TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
+  const fs::path dir = fresh_folder("full");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const int full = ::open("/dev/full", O_WRONLY);
+  ASSERT_GE(full, 0);
+  bool disk_full = false;
+  int full_calls = 0;
+  JournalIo io = JournalIo::system();
+  const auto system_write = io.write;
+  // A full disk as the kernel reports it: the first bytes of a line go, then ENOSPC.
+  io.write = [&](int fd, const void* data, std::size_t size) -> ssize_t {
+    if (!disk_full) return system_write(fd, data, size);
+    if (full_calls++ % 2 == 0) return system_write(fd, data, size / 2);
+    return ::write(full, data, size);
+  };
+  const std::string path = journal_path_for(file);
+  ProjectJournal journal = ProjectJournal::start(path, file, io);
+  mark(project, journal);
+  disk_full = true;
+  const ProjectEdit lost = RemoveMarker{"biceps", MarkerKind::icp, 0};
+  expect_file_error([&] { journal.append(lost); }, path, {"No space left on device", "save"});
+  EXPECT_EQ(read_text(path).back(), '\n');  // the half-written line was cut off again
+
+  const RestoredProject restored = restore_from_journal(path);
+  EXPECT_EQ(restored.edits, 5u);
+  EXPECT_TRUE(restored.warnings.empty());
+  test::expect_same_project(project, restored.project);
+
+  disk_full = false;  // room again: the edit the user made goes in after the others
+  apply_edit(project, lost);
+  journal.append(lost);
+  test::expect_same_project(project, restore_from_journal(path).project);
+  ::close(full);
+}
+
+TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
+  const fs::path dir = fresh_folder("kill");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const std::string path = journal_path_for(file);
+  int done[2];
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // The app marking: one ICP marker after another, each acknowledged once appended.
+    ::close(done[0]);
+    ProjectJournal journal = ProjectJournal::start(path, file);
+    for (int i = 0;; ++i) {
+      journal.append(InsertMarker{"biceps", MarkerKind::icp, 0,
+                                  MarkerPoint{"m" + std::to_string(i), {1.0 * i, 0, 0}, false}});
+      const char ack = 'x';
+      if (::write(done[1], &ack, 1) != 1) ::_exit(1);
+    }
+  }
+  ::close(done[1]);
+  int acknowledged = 0;
+  char ack;
+  while (acknowledged < 25 && ::read(done[0], &ack, 1) == 1) ++acknowledged;
+  ::kill(child, SIGKILL);
+  while (::read(done[0], &ack, 1) == 1) ++acknowledged;  // acknowledged before it died
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ::close(done[0]);
+  ASSERT_TRUE(WIFSIGNALED(status));
+
+  const RestoredProject restored = restore_from_journal(path);
+  EXPECT_GE(restored.edits, static_cast<std::size_t>(acknowledged));
+  EXPECT_LE(restored.edits, static_cast<std::size_t>(acknowledged) + 1);
+  const auto& icp = restored.project.organs[0].markers.icp;
+  ASSERT_EQ(icp.size(), project.organs[0].markers.icp.size() + restored.edits);
+  EXPECT_EQ(icp.front().label, "m" + std::to_string(restored.edits - 1));
+}
+
+TEST(ProjectJournal, NotAJournalIsNamed) {
+  const fs::path dir = fresh_folder("bad");
+  const std::string path = test::write_text(dir / "x.journal", "{\"edit\": 1}\n");
+  expect_file_error([&] { read_journal(path); }, path, "not a PlasticFit autosave journal");
+  EXPECT_FALSE(journal_has_unsaved_edits(path));
+  EXPECT_FALSE(journal_has_unsaved_edits((dir / "none.journal").string()));
+  const std::string newer = test::write_text(dir / "y.journal", "{\"plasticfit_journal\": 9}\n");
+  expect_file_error([&] { read_journal(newer); }, newer, "journal version 9");
+}
+
+TEST(ProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
+  const fs::path dir = fresh_folder("stale");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const std::string path = journal_path_for(file);
+  ProjectJournal journal = ProjectJournal::start(path, file);
+  journal.append(RemoveMarker{"deltoid", MarkerKind::icp, 0});
+  journal.append(RemoveMarker{"biceps", MarkerKind::icp, 9});
+  journal.append(RemoveMarker{"biceps", MarkerKind::icp, 0});
+  const RestoredProject restored = restore_from_journal(path);
+  EXPECT_EQ(restored.edits, 1u);
+  ASSERT_EQ(restored.warnings.size(), 2u);
+  EXPECT_NE(restored.warnings[0].find("no organ 'deltoid'"), std::string::npos);
+  EXPECT_NE(restored.warnings[1].find("has 2 ICP markers; there is no number 10"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pf
