@@ -24,6 +24,8 @@ add_library(pf_core STATIC
   plastic_strain.cpp
   polar_decomposition.cpp
   principal_stretches.cpp
+  rigid_gauge.cpp
+  rigid_motion.cpp
   rigid_pin.cpp
   self_intersections.cpp
   similarity_alignment.cpp

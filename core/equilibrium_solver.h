@@ -61,6 +61,7 @@ class EquilibriumSolver {
 
   const ElasticModel& model() const { return model_; }
   const std::vector<AttachmentSpring>& springs() const { return springs_; }
+  const std::vector<int>& pinned() const { return pinned_; }
   double force_scale() const;
 
  private:

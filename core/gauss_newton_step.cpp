@@ -23,16 +23,31 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Identity rows and columns at the pinned coordinates.
+void pin_rows_and_columns(const std::vector<char>& is_pinned, SparseMatrixd& K) {
+  for (int col = 0; col < K.outerSize(); ++col)
+    for (SparseMatrixd::InnerIterator it(K, col); it; ++it)
+      if (is_pinned[it.row()] || is_pinned[col]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
+}
+
 }  // namespace
 
 EquilibriumLinearization::EquilibriumLinearization(const EquilibriumSolver& solver)
     : solver_(solver), plastic_derivative_(solver.model().plastic_derivative_pattern()) {
   cholesky_.cholmod().print = 0;
+  is_pinned_.assign(3 * static_cast<std::size_t>(solver.model().vertex_count()), 0);
+  for (const int dof : solver.pinned()) is_pinned_[dof] = 1;
+}
+
+template <typename Dense>
+void EquilibriumLinearization::zero_pinned_rows(Dense& b) const {
+  for (const int dof : solver_.pinned()) b.row(dof).setZero();
 }
 
 bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& s) {
   Stopwatch watch(timings_.factorization);
   stiffness_ = solver_.total_hessian(x, s, HessianKind::exact);
+  if (!solver_.pinned().empty()) pin_rows_and_columns(is_pinned_, stiffness_);
   if (!analyzed_) {
     cholesky_.analyzePattern(stiffness_);
     analyzed_ = true;
@@ -46,7 +61,8 @@ bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::
 Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& rows) {
   if (!factorized_) throw std::logic_error("marker_jacobian: K is not factorized");
   Stopwatch watch(timings_.z_solves);
-  const Eigen::MatrixXd rhs = Eigen::MatrixXd(rows.transpose());
+  Eigen::MatrixXd rhs = Eigen::MatrixXd(rows.transpose());
+  zero_pinned_rows(rhs);
   const Eigen::MatrixXd yt = cholesky_.solve(rhs).transpose();  // rows x 3n
   const SparseMatrixd& d = plastic_derivative_;
   Eigen::MatrixXd z(rows.rows(), d.cols());
@@ -67,13 +83,15 @@ Eigen::MatrixXd EquilibriumLinearization::uniform_marker_jacobian(const SparseMa
   Eigen::MatrixXd du = Eigen::MatrixXd::Zero(d.rows(), 6);
   for (Eigen::Index j = 0; j < d.cols(); ++j)
     for (SparseMatrixd::InnerIterator it(d, j); it; ++it) du(it.row(), j % 6) += it.value();
+  zero_pinned_rows(du);
   return -(rows * cholesky_.solve(du));
 }
 
 Eigen::VectorXd EquilibriumLinearization::shape_change(const Eigen::VectorXd& ds) {
   if (!factorized_) throw std::logic_error("shape_change: K is not factorized");
   Stopwatch watch(timings_.shape_changes);
-  const Eigen::VectorXd force_change = plastic_derivative_ * ds;
+  Eigen::VectorXd force_change = plastic_derivative_ * ds;
+  zero_pinned_rows(force_change);
   return -cholesky_.solve(force_change);
 }
 

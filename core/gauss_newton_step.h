@@ -11,6 +11,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace pf {
 
 struct LinearizationTimings {
@@ -20,7 +22,10 @@ struct LinearizationTimings {
 };
 
 // The equilibrium linearized at (x, s): K factorized (the exact Hessian of elastic + spring
-// energy; the symbolic analysis is kept across calls) and D.
+// energy; the symbolic analysis is kept across calls) and D. With the solver's pinned
+// coordinates (an un-attached object, whose K is singular), K gets identity rows and columns
+// there and every solve returns the solution of K y = b whose pinned components are zero:
+// one of the solutions, which core/rigid_gauge moves into the gauge of the fit.
 class EquilibriumLinearization {
  public:
   // `solver` must outlive this object; it provides K with the springs included.
@@ -41,7 +46,11 @@ class EquilibriumLinearization {
   const LinearizationTimings& timings() const { return timings_; }
 
  private:
+  template <typename Dense>
+  void zero_pinned_rows(Dense& b) const;
+
   const EquilibriumSolver& solver_;
+  std::vector<char> is_pinned_;
   SparseMatrixd stiffness_;
   SparseMatrixd plastic_derivative_;
   Eigen::CholmodSupernodalLLT<SparseMatrixd, Eigen::Lower> cholesky_;
