@@ -9,6 +9,9 @@
 #include "core/gauss_newton_step.h"
 #include "core/plastic_laplacian.h"
 #include "core/plastic_strain.h"
+#include "core/rigid_gauge.h"
+#include "core/rigid_pin.h"
+#include "core/similarity_alignment.h"
 #include "core/surface_closest_point.h"
 #include "core/woodbury_solver.h"
 
@@ -20,6 +23,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 namespace pf {
@@ -60,31 +64,38 @@ constexpr double kMaxStrainStep = 0.5;
 constexpr double kGuideStageLooseness = 100.0;
 
 void check_attachments_hold(const std::vector<FitPair>& attachments, double size) {
-  if (attachments.empty())
-    throw std::invalid_argument("no attachments: un-attached fitting is not available yet");
+  if (attachments.empty()) return;  // an un-attached fit
   Eigen::MatrixXd p(attachments.size(), 3);
   for (std::size_t i = 0; i < attachments.size(); ++i) p.row(i) = attachments[i].template_point;
   p.rowwise() -= p.colwise().mean();
   const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(p).singularValues();
   if (sigma.size() < 2 || sigma(1) < 1e-3 * size * std::sqrt(double(attachments.size())))
     throw std::invalid_argument(
-        "the attachments do not hold the template: at least three non-collinear attachment "
-        "points are needed (un-attached fitting is not available yet)");
+        "the attachments do not hold the template: give at least three attachment points that "
+        "are not on one line, or none (an un-attached fit)");
 }
 
-class AttachedFit {
+// The scan-side markers must span a volume, or the shape along the missing direction is free.
+std::vector<Eigen::Vector3d> all_targets(const FitInput& input) {
+  std::vector<Eigen::Vector3d> targets = input.icp_targets;
+  for (const FitPair& l : input.landmarks) targets.push_back(l.target);
+  return targets;
+}
+
+class TemplateFit {
  public:
-  AttachedFit(const FitInput& input, const FitSettings& settings,
+  // `alignment`: the un-attached start (ignored when attached).
+  TemplateFit(const FitInput& input, const FitSettings& settings,
               const std::function<void(const FitProgress&)>& progress,
-              const std::atomic<bool>* cancel)
+              const std::atomic<bool>* cancel, const SimilarityTransform& alignment = {})
       : input_(input),
         settings_(settings),
         progress_(progress),
         cancel_(cancel),
+        attached_(!input.attachments.empty()),
         model_(
             input.tet_mesh.vertices, input.tet_mesh.tets,
             StableNeoHookean::from_youngs_modulus(settings.youngs_modulus, settings.poisson_ratio)),
-        weights_(resolve_fit_weights(settings, model_.size(), model_.tet_count())),
         embedder_(input.tet_mesh),
         closest_(input.tet_mesh),
         laplacian_(plastic_strain_laplacian(input.tet_mesh.tets)),
@@ -92,20 +103,29 @@ class AttachedFit {
     const double max_distance = kMaxEmbeddingDistance * model_.size();
     landmark_points_ = embed_fit_pairs(embedder_, input.landmarks, "landmark", max_distance);
     attachment_points_ = embed_fit_pairs(embedder_, input.attachments, "attachment", max_distance);
-    std::vector<AttachmentSpring> springs;
-    for (std::size_t i = 0; i < attachment_points_.size(); ++i)
-      springs.push_back(
-          {attachment_points_[i], input.attachments[i].target, weights_.attachment_stiffness});
-    solver_ = std::make_unique<EquilibriumSolver>(model_, std::move(springs));
+    start_x_ = model_.rest_positions();
+    if (attached_) {
+      weights_ = resolve_fit_weights(settings, model_.size(), model_.tet_count());
+      std::vector<AttachmentSpring> springs;
+      for (std::size_t i = 0; i < attachment_points_.size(); ++i)
+        springs.push_back(
+            {attachment_points_[i], input.attachments[i].target, weights_.attachment_stiffness});
+      solver_ = std::make_unique<EquilibriumSolver>(model_, std::move(springs));
+    } else {
+      set_up_unattached(alignment);
+    }
     linearization_ = std::make_unique<EquilibriumLinearization>(*solver_);
   }
 
   FitResult run() {
     const Clock::time_point start = Clock::now();
-    const Eigen::VectorXd rest = model_.rest_positions();
-    result_.before = errors_at(rest);
+    result_.before = errors_at(start_x_);
+    result_.alignment = alignment_;
     const bool resume = input_.initial_s.size() > 0;
-    s_ = resume ? input_.initial_s : identity_plastic_strains(model_.tet_count());
+    // The similarity's scale is a uniform plastic strain: the aligned template is at rest.
+    s_ = resume ? input_.initial_s
+                : uniform_plastic_strains(model_.tet_count(),
+                                          alignment_.scale * Eigen::Matrix3d::Identity());
     if (s_.size() != 6 * model_.tet_count())
       throw std::invalid_argument("fit: the initial plastic strain has " +
                                   std::to_string(s_.size()) + " values, the template needs " +
@@ -114,13 +134,13 @@ class AttachedFit {
       throw std::invalid_argument("fit: the initial plastic strain has tets with det Fp <= 0");
     {
       const Clock::time_point t = Clock::now();
-      const EquilibriumResult eq = solver_->solve(s_, rest);
+      const EquilibriumResult eq = equilibrium(s_, start_x_);
       line_search_seconds_ += seconds_since(t);
       x_ = eq.x;
       if (!eq.converged) {
         result_.diverged = true;
-        result_.stop_reason =
-            "the template does not reach equilibrium under its attachments: " + eq.reason;
+        result_.stop_reason = std::string("the template does not reach equilibrium") +
+                              (attached_ ? " under its attachments: " : ": ") + eq.reason;
       }
     }
     for (const Stage& stage : result_.diverged ? std::vector<Stage>{} : stages(resume)) {
@@ -137,16 +157,21 @@ class AttachedFit {
     const LinearizationTimings& lt = linearization_->timings();
     const double total = seconds_since(start);
     const double known = lt.factorization + lt.z_solves + lt.shape_changes + woodbury_seconds_ +
-                         line_search_seconds_ + closest_seconds_;
+                         line_search_seconds_ + closest_seconds_ + gauge_seconds_;
     result_.phase_seconds = {
-        {"factorization", lt.factorization},  {"Z solves", lt.z_solves + lt.shape_changes},
-        {"Woodbury", woodbury_seconds_},      {"line-search equilibria", line_search_seconds_},
-        {"closest points", closest_seconds_}, {"other", std::max(0.0, total - known)}};
+        {"factorization", lt.factorization},    {"Z solves", lt.z_solves + lt.shape_changes},
+        {"Woodbury", woodbury_seconds_},        {"line-search equilibria", line_search_seconds_},
+        {"closest points", closest_seconds_},   {"gauge", gauge_seconds_},
+        {"other", std::max(0.0, total - known)}};
     return std::move(result_);
   }
 
  private:
   std::vector<Stage> stages(bool resume) const {
+    return attached_ ? attached_stages(resume) : unattached_stages(resume);
+  }
+
+  std::vector<Stage> attached_stages(bool resume) const {
     const bool has_landmarks = !input_.landmarks.empty();
     const bool has_icp = !input_.icp_targets.empty();
     const double icp_landmarks = settings_.keep_landmarks_in_icp_stage && has_landmarks
@@ -170,6 +195,80 @@ class AttachedFit {
       all.push_back({"attachments + landmarks", false, weights_.alpha, false});
     all.push_back(last);
     return all;
+  }
+
+  // Without attachments there is nothing to hold the shape but the markers: the uniform stage
+  // fits the markers' overall stretch (the similarity alignment gave only a uniform scale),
+  // then landmarks guide, then the ICP markers (with the landmarks kept at a low weight).
+  std::vector<Stage> unattached_stages(bool resume) const {
+    const bool has_landmarks = !input_.landmarks.empty();
+    const bool has_icp = !input_.icp_targets.empty();
+    const double icp_landmarks = settings_.keep_landmarks_in_icp_stage && has_landmarks
+                                     ? weights_.alpha * settings_.landmark_weight_in_icp_stage
+                                     : 0.0;
+    const Stage last = has_icp ? Stage{"ICP markers", false, icp_landmarks, true, true}
+                               : Stage{"landmarks", false, weights_.alpha, false, true};
+    std::vector<Stage> all;
+    if (!resume)
+      all.push_back(
+          {"uniform plastic strain", true, has_landmarks ? weights_.alpha : 0.0, has_icp});
+    if (has_landmarks && has_icp) all.push_back({"landmarks", false, weights_.alpha, false});
+    all.push_back(last);
+    return all;
+  }
+
+  // The un-attached set-up (paper §3.6): the similarity alignment is the start, 3-2-1 pins make
+  // K invertible for the solves, and the gauge on D = the landmarks and the ICP markers'
+  // closest points on the aligned template (fixed for the whole fit, so the gauge is one
+  // function of x) fixes the rigid motion of every equilibrium.
+  void set_up_unattached(const SimilarityTransform& alignment) {
+    alignment_ = alignment;
+    const Vertices aligned = alignment_.apply(model_.rest_vertices());
+    start_x_ = as_position_vector(aligned);
+    weights_ = resolve_fit_weights(settings_, alignment_.scale * model_.size(), model_.tet_count());
+    solver_ = std::make_unique<EquilibriumSolver>(model_, std::vector<AttachmentSpring>{},
+                                                  three_two_one_pinned_coordinates(aligned));
+    std::vector<MaterialPoint> d = landmark_points_;
+    update_closest_points(start_x_);
+    for (const Eigen::Vector3d& z : input_.icp_targets) d.push_back(closest_.closest(z).point);
+    gauge_.emplace(std::move(d), model_.tets(), model_.rest_positions());
+    frame_ = gauge_->frame_of(start_x_);
+  }
+
+  // The equilibrium for s from x0; un-attached, moved into the gauge of the current frame.
+  EquilibriumResult equilibrium(const Eigen::VectorXd& s, const Eigen::VectorXd& x0) {
+    EquilibriumResult eq = solver_->solve(s, x0);
+    if (gauge_ && eq.converged) eq.x = gauge_->motion_into(eq.x, frame_).apply(eq.x);
+    return eq;
+  }
+
+  // The closed-form (R, t) step of the block-coordinate descent: the rigid motion that best
+  // fits the stage's markers to their closest points (landmarks: their material points). It
+  // never raises the markers' energy: each moved point lies on the moved surface.
+  void rigid_step(const Stage& stage) {
+    if (stage.icp) update_closest_points(x_);
+    const Clock::time_point t = Clock::now();
+    std::vector<Eigen::Vector3d> from, to;
+    std::vector<double> weights;
+    if (stage.landmark_weight > 0)
+      for (std::size_t i = 0; i < landmark_points_.size(); ++i) {
+        from.push_back(material_point_position(landmark_points_[i], model_.tets(), x_));
+        to.push_back(input_.landmarks[i].target);
+        weights.push_back(stage.landmark_weight);
+      }
+    if (stage.icp) {
+      for (const Eigen::Vector3d& z : input_.icp_targets) {
+        from.push_back(closest_.closest(z).closest);
+        to.push_back(z);
+        weights.push_back(weights_.alpha);
+      }
+    }
+    if (from.size() >= 3) {
+      const RigidMotion motion = best_rigid_motion(from, to, weights);
+      x_ = motion.apply(x_);
+      frame_ = gauge_->frame_of(x_);
+    }
+    gauge_seconds_ += seconds_since(t);
   }
 
   bool cancelled() const { return cancel_ && cancel_->load(); }
@@ -230,12 +329,25 @@ class AttachedFit {
     }
     const SparseMatrixd rows = scaled_marker_rows(terms, tets, model_.vertex_count());
     const Eigen::VectorXd residuals = scaled_marker_residuals(terms, tets, x_);
+    // Un-attached, J = P J_pinned (see core/rigid_gauge.h): Z = R J_pinned − (R N)(G N)⁻¹ G
+    // J_pinned.
+    std::optional<GaugeProjection> gauge;
+    if (gauge_) {
+      const Clock::time_point t = Clock::now();
+      gauge.emplace(gauge_->constraint_jacobian(x_, frame_), gauge_->nullspace(x_));
+      gauge_seconds_ += seconds_since(t);
+    }
     Eigen::VectorXd ds;
     if (stage.uniform) {
-      ds = uniform_gauss_newton_direction(linearization_->uniform_marker_jacobian(rows), residuals,
-                                          model_.tet_count());
+      Eigen::MatrixXd zu = linearization_->uniform_marker_jacobian(rows);
+      if (gauge)
+        gauge->correct_rows(
+            rows, linearization_->uniform_marker_jacobian(gauge->constraint_jacobian()), zu);
+      ds = uniform_gauss_newton_direction(zu, residuals, model_.tet_count());
     } else {
       Eigen::MatrixXd z = linearization_->marker_jacobian(rows);
+      if (gauge)
+        gauge->correct_rows(rows, linearization_->marker_jacobian(gauge->constraint_jacobian()), z);
       const Clock::time_point t = Clock::now();
       ds = gauss_newton_direction(woodbury_, std::move(z), s_, residuals).ds;
       woodbury_seconds_ += seconds_since(t);
@@ -250,7 +362,8 @@ class AttachedFit {
     const int clamped = clamp_plastic_strain_eigenvalues(s_full, settings_.fp_eigenvalue_floor);
     result_.clamp_events += clamped;
     ds = s_full - s_;
-    const Eigen::VectorXd dx = linearization_->shape_change(ds);
+    Eigen::VectorXd dx = linearization_->shape_change(ds);
+    if (gauge) dx = gauge->apply(dx);
 
     std::map<double, Eigen::VectorXd> equilibria;
     const LineFunction along = [&](double eta) -> std::optional<double> {
@@ -259,7 +372,7 @@ class AttachedFit {
       const Eigen::VectorXd s = s_ + eta * ds;
       Eigen::VectorXd x0 = x_ + eta * dx;
       if (model_.has_inverted_tet(x0)) x0 = x_;
-      EquilibriumResult eq = solver_->solve(s, x0);
+      EquilibriumResult eq = equilibrium(s, x0);
       line_search_seconds_ += seconds_since(t);
       if (!eq.converged) return std::nullopt;
       const double value = objective(terms, eq.x, s);
@@ -292,6 +405,7 @@ class AttachedFit {
     s_ += search.minimum.eta * ds;
     x_ = equilibria.at(search.minimum.eta);
     objective_ = search.minimum.value;
+    if (gauge_) rigid_step(stage);
     log.objective = objective_;
     log.errors = errors_at(x_);
     log.seconds = seconds_since(start);
@@ -343,6 +457,7 @@ class AttachedFit {
   const FitSettings& settings_;
   const std::function<void(const FitProgress&)>& progress_;
   const std::atomic<bool>* cancel_;
+  const bool attached_;
   ElasticModel model_;
   ResolvedFitWeights weights_;
   MaterialPointEmbedder embedder_;
@@ -352,12 +467,48 @@ class AttachedFit {
   std::vector<MaterialPoint> landmark_points_, attachment_points_;
   std::unique_ptr<EquilibriumSolver> solver_;
   std::unique_ptr<EquilibriumLinearization> linearization_;
+  SimilarityTransform alignment_;    // identity for an attached fit
+  std::optional<RigidGauge> gauge_;  // un-attached only
+  RigidFrame frame_;
+  Eigen::VectorXd start_x_;
   Eigen::VectorXd x_, s_;
   double objective_ = 0.0;
   double stage_start_objective_ = 0.0;
-  double woodbury_seconds_ = 0.0, line_search_seconds_ = 0.0, closest_seconds_ = 0.0;
+  double woodbury_seconds_ = 0.0, line_search_seconds_ = 0.0, closest_seconds_ = 0.0,
+         gauge_seconds_ = 0.0;
   FitResult result_;
 };
+
+// The un-attached fit runs in the template's frame: the targets are taken back by the rigid part
+// of the similarity alignment and the shapes brought forward by it. The alignment moves with
+// the scan (to round-off), so every later step is the same computation for any rigid motion of
+// the scan, and the result moves with it to round-off; in the scan's frame the fit's
+// ill-conditioned steps would amplify the solvers' tolerances into visible differences.
+FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
+                         const std::function<void(const FitProgress&)>& progress,
+                         const std::atomic<bool>* cancel) {
+  check_points_fix_rotation(all_targets(input), "the scan's landmarks and ICP markers");
+  const SimilarityTransform alignment =
+      align_template_to_markers(input.tet_mesh, input.landmarks, input.icp_targets);
+  const RigidMotion to_scan{alignment.rotation, alignment.translation};
+  const RigidMotion to_template{alignment.rotation.transpose(),
+                                -(alignment.rotation.transpose() * alignment.translation)};
+  FitInput in_template = input;
+  for (FitPair& l : in_template.landmarks) l.target = to_template.apply(l.target);
+  for (Eigen::Vector3d& z : in_template.icp_targets) z = to_template.apply(z);
+  SimilarityTransform scale_only;
+  scale_only.scale = alignment.scale;
+  const std::function<void(const FitProgress&)> forward =
+      progress ? std::function<void(const FitProgress&)>([&](const FitProgress& p) {
+        const Eigen::VectorXd x = to_scan.apply(p.x);
+        progress(FitProgress{p.iteration, x});
+      })
+               : std::function<void(const FitProgress&)>{};
+  FitResult result = TemplateFit(in_template, settings, forward, cancel, scale_only).run();
+  result.x = to_scan.apply(result.x);
+  result.alignment = alignment;
+  return result;
+}
 
 }  // namespace
 
@@ -377,7 +528,8 @@ FitResult fit_attached(const FitInput& input, const FitSettings& settings,
     throw std::invalid_argument("fit: max_iterations_per_stage must be >= 1");
   if (tet_connected_components(input.tet_mesh.tets) != 1)
     throw std::invalid_argument("fit: the template's tet mesh is not one connected piece");
-  return AttachedFit(input, settings, progress, cancel).run();
+  if (!input.attachments.empty()) return TemplateFit(input, settings, progress, cancel).run();
+  return fit_unattached(input, settings, progress, cancel);
 }
 
 }  // namespace pf

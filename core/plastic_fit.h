@@ -1,9 +1,13 @@
 #pragma once
-// The fit of an attached template to a scan's markers (paper §3.3–3.4, Eq. 3–14): find plastic
-// strains s and the equilibrium shape x under the attachments that meet landmarks and ICP
-// markers, by Gauss–Newton with the Woodbury solve and a Brent line search, in stages. One API
-// for the CLI and the app: progress callback, cancel flag, resume from a previous s.
+// The fit of a template to a scan's markers (paper §3.3–3.7, Eq. 3–20): find plastic strains s
+// and the equilibrium shape x that meet landmarks and ICP markers, by Gauss–Newton with the
+// Woodbury solve and a Brent line search, in stages. An attached template is held by its
+// attachment springs; one without attachments (a liver, a bone, a brain) starts from a
+// similarity alignment to the markers, its equilibria are fixed in the gauge of Eq. 19–20 and
+// its rigid motion follows the markers by block-coordinate descent (core/rigid_gauge.h). One
+// API for the CLI and the app: progress callback, cancel flag, resume from a previous s.
 #include "core/mesh.h"
+#include "core/similarity_transform.h"
 
 #include <Eigen/Core>
 
@@ -75,11 +79,13 @@ struct FitProgress {
 
 struct FitResult {
   Eigen::VectorXd x, s;
-  MarkerErrors before, after;  // before: the template as given (after any initial alignment)
+  // before: the template as given (attached) or after the similarity alignment (un-attached).
+  MarkerErrors before, after;
+  SimilarityTransform alignment;  // the un-attached fit's start; identity when attached
   std::vector<FitIteration> log;
   std::vector<std::pair<std::string, double>> stage_seconds;
   // Where the time went: "factorization" (K), "Z solves", "Woodbury", "line-search equilibria",
-  // "closest points", "other".
+  // "closest points", "gauge" (un-attached: constraints, projection, rigid steps), "other".
   std::vector<std::pair<std::string, double>> phase_seconds;
   double objective = 0;  // of the returned iterate, in its stage's terms
   int clamp_events = 0;
@@ -88,13 +94,16 @@ struct FitResult {
   bool diverged = false;  // best shape kept and returned anyway
 };
 
-// Stages: a uniform s fitted to the attachments and landmarks, then attachments only,
+// Attached stages: a uniform s fitted to the attachments and landmarks, then attachments only,
 // + landmarks, then attachments + ICP markers (+ landmarks at landmark_weight_in_icp_stage when
-// kept). With input.initial_s (a resume) the fit starts there and runs only the last two
-// stages (+ landmarks, then ICP).
-// Throws std::invalid_argument for unusable input (no tets, markers outside the template, a
-// free object without attachments — see Engine III). Never returns a shape silently worse than
-// the best one seen: on cancel or divergence it returns the best iterate.
+// kept). Un-attached stages: a uniform s fitted to the landmarks and ICP markers, then the
+// landmarks, then the ICP markers (+ landmarks as above). With input.initial_s (a resume) the
+// fit starts there and runs only the last two stages (landmarks, then ICP).
+// Throws std::invalid_argument for unusable input (no tets, markers outside the template, one
+// or two attachments or attachments on one line; without attachments: fewer than 4 markers or
+// markers on one plane, landmarks whose best fit is a mirror image). Never returns a shape
+// silently worse than the best one seen: on cancel or divergence it returns the best iterate.
+// (The name is historical: it fits attached and un-attached templates alike.)
 FitResult fit_attached(const FitInput& input, const FitSettings& settings,
                        const std::function<void(const FitProgress&)>& progress = {},
                        const std::atomic<bool>* cancel = nullptr);

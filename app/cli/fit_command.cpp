@@ -1,5 +1,7 @@
-// `fit CASE -o OUTDIR`: fit an attached template to a case's markers (paper §3.3–3.4) and write
-// the result, its report and a per-iteration log. Ctrl-C stops at the next safe point and
+// `fit CASE -o OUTDIR`: fit a template to a case's markers and write the result, its report and
+// a per-iteration log; held by the case's attachments (paper §3.3–3.4), or, without
+// attachments.csv, un-attached from a similarity alignment to the markers (§3.5–3.7), which is
+// then the report's "before". Ctrl-C stops at the next safe point and
 // writes the best result so far; so does a diverging fit. Exit code 0: finished; 1: bad input;
 // 2: cancelled or diverged (result written).
 #include "app/cli/commands.h"
@@ -127,8 +129,10 @@ void run_fit(const FitArgs& args) {
   const FitInput input = fit_input(fit_case, std::move(tet_mesh), std::move(initial_s));
   std::cerr << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
             << " landmarks, " << input.icp_targets.size() << " ICP markers, "
-            << input.attachments.size() << " attachments (Ctrl-C stops and writes the best "
-            << "result so far)\n";
+            << input.attachments.size() << " attachments"
+            << (input.attachments.empty() ? " (un-attached: starts from a similarity alignment)"
+                                          : "")
+            << " (Ctrl-C stops and writes the best result so far)\n";
 
   IterationLog log(files.log);
   FitResult result;
@@ -178,7 +182,8 @@ void run_fit(const FitArgs& args) {
 void add_fit_command(CLI::App& app) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "fit", "Fit an attached template to a case's landmarks, ICP markers and attachments");
+      "fit",
+      "Fit a template to a case's landmarks, ICP markers and attachments (none: un-attached)");
   cmd->add_option("case", args->case_path,
                   "Case folder (template.obj|.stl|.ply|.vtu, landmarks.csv, icp.csv, "
                   "attachments.csv, plasticfit.json) or JSON case file")

@@ -266,14 +266,15 @@ TEST(AttachedFit, CancelReturnsTheBestIterateAndResumeContinues) {
   EXPECT_LE(resumed.after.max(resumed.after.icp), 1e-3 * bounding_box_diagonal(beam.mesh.vertices));
 }
 
-TEST(AttachedFit, RefusesAnObjectWithoutAttachments) {
+// Without attachments the fit is un-attached (tests/unattached); one or two do not hold it.
+TEST(AttachedFit, RefusesAttachmentsThatDoNotHoldTheObject) {
   test::BeamCase beam = test::bent_stretched_beam({4, 1, 1}, 10);
-  beam.input.attachments.clear();
+  beam.input.attachments.resize(2);
   try {
     fit_attached(beam.input, FitSettings{});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no attachments"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("do not hold"), std::string::npos) << e.what();
   }
 }
 
