@@ -2,8 +2,8 @@
 // fitted muscles and against fixed bones (paper §4.1.4), writing every muscle as
 // OUTDIR/<name>.obj (its input surface's vertex order and faces) and .vtu, and report.json.
 #include "app/cli/commands.h"
-#include "app/cli/output_folder.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/output_folder.h"
+#include "app/fit_job/template_loading.h"
 #include "core/contact_separation.h"
 #include "core/mesh_topology.h"
 #include "core/tet_boundary.h"
