@@ -63,14 +63,7 @@ Eigen::Vector3d SliceView::lpsAtPosition(const QPoint& position) const {
 }
 
 QPoint SliceView::positionOfLps(const Eigen::Vector3d& lps) const {
-  vtkRenderer* renderer = impl_->view.renderer;
-  renderer->SetWorldPoint(lps.x(), lps.y(), lps.z(), 1.0);
-  renderer->WorldToDisplay();
-  const double* d = renderer->GetDisplayPoint();
-  const double ratio = impl_->view.widget->devicePixelRatioF();
-  const int* size = impl_->view.widget->renderWindow()->GetSize();
-  return QPoint(static_cast<int>(std::lround(d[0] / ratio)),
-                static_cast<int>(std::lround((size[1] - 1 - d[1]) / ratio)));
+  return world_to_widget(impl_->view, lps);
 }
 
 Eigen::Vector3d SliceView::viewCentre() const {
@@ -90,6 +83,23 @@ double SliceView::sliceStep() const {
   const Volume* volume = impl_->scene->volume();
   return volume ? slice_step(*volume, impl_->axes.scroll) : 1.0;
 }
+
+void SliceView::centreOn(const Eigen::Vector3d& lps) {
+  vtkCamera* camera = impl_->view.renderer->GetActiveCamera();
+  Eigen::Vector3d focal, position;
+  camera->GetFocalPoint(focal.data());
+  camera->GetPosition(position.data());
+  const Eigen::Vector3d& n = impl_->axes.toward_viewer;
+  const Eigen::Vector3d in_plane = (lps - focal) - n * n.dot(lps - focal);
+  focal += in_plane;
+  position += in_plane;
+  camera->SetFocalPoint(focal.data());
+  camera->SetPosition(position.data());
+  impl_->camera_adjusted = true;
+  impl_->render();
+}
+
+vtkRenderer* SliceView::renderer() const { return impl_->view.renderer; }
 
 void SliceView::scrollSlices(int count) {
   if (!impl_->scene->volume()) return;

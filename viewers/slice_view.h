@@ -16,6 +16,8 @@
 
 #include <memory>
 
+class vtkRenderer;
+
 namespace pf {
 
 class ViewerScene;
@@ -42,6 +44,11 @@ class SliceView : public QWidget {
   // The slice position in mm along the view's scroll direction (S, A or R).
   double slicePosition() const;
   double sliceStep() const;
+
+  // Pans (keeping the zoom) so that `lps` projects onto the centre of the view.
+  void centreOn(const Eigen::Vector3d& lps);
+  // For overlays drawn in LPS mm (markers, result contours); render() after changing them.
+  vtkRenderer* renderer() const;
 
   void scrollSlices(int count);
   void zoomBy(double factor);

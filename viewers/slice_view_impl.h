@@ -46,12 +46,7 @@ struct SliceView::Impl {
   double lift() const { return 0.5 * image.grid().spacing; }
 
   Eigen::Vector3d displayToWorld(const QPoint& position) const {
-    const double ratio = view.widget->devicePixelRatioF();
-    const int* size = view.widget->renderWindow()->GetSize();
-    view.renderer->SetDisplayPoint(position.x() * ratio, size[1] - 1 - position.y() * ratio, 0.0);
-    view.renderer->DisplayToWorld();
-    const double* w = view.renderer->GetWorldPoint();
-    return Eigen::Vector3d(w[0], w[1], w[2]) / (w[3] != 0.0 ? w[3] : 1.0);
+    return widget_to_world(view, position, 0.0);
   }
 
   void updateLabels() {

@@ -104,6 +104,18 @@ VolumeView3D::~VolumeView3D() = default;
 
 QWidget* VolumeView3D::renderArea() const { return impl_->view.widget; }
 
+QPoint VolumeView3D::positionOfLps(const Eigen::Vector3d& lps) const {
+  return world_to_widget(impl_->view, lps);
+}
+
+void VolumeView3D::rayAtPosition(const QPoint& position, Eigen::Vector3d* near_point,
+                                 Eigen::Vector3d* far_point) const {
+  *near_point = widget_to_world(impl_->view, position, 0.0);
+  *far_point = widget_to_world(impl_->view, position, 1.0);
+}
+
+vtkRenderer* VolumeView3D::renderer() const { return impl_->view.renderer; }
+
 void VolumeView3D::resetView() {
   impl_->resetCamera();
   impl_->render();

@@ -3,10 +3,14 @@
 // cursor and the template meshes as surfaces, in LPS mm. Rotate with the left mouse button,
 // pan with the middle one, zoom with the wheel or right drag; R resets the view (seen from the
 // front, a little from the left and above, head up).
+#include <Eigen/Core>
 #include <QImage>
+#include <QPoint>
 #include <QWidget>
 
 #include <memory>
+
+class vtkRenderer;
 
 namespace pf {
 
@@ -20,6 +24,13 @@ class VolumeView3D : public QWidget {
   ~VolumeView3D() override;
 
   QWidget* renderArea() const;
+  // Where an LPS point appears in renderArea() (Qt pixels), and the line of sight through a
+  // position of renderArea(): its points on the near and far clipping planes (LPS mm).
+  QPoint positionOfLps(const Eigen::Vector3d& lps) const;
+  void rayAtPosition(const QPoint& position, Eigen::Vector3d* near_point,
+                     Eigen::Vector3d* far_point) const;
+  // For overlays drawn in LPS mm (markers, result surfaces); render them with the view.
+  vtkRenderer* renderer() const;
   void resetView();
   QImage renderedImage() const;
 

@@ -6,6 +6,14 @@ add_library(pf_gui_app STATIC
   file_kinds.cpp
   file_opening.cpp
   main_window.cpp
+  marking/marker_display.cpp
+  marking/marker_document.cpp
+  marking/marker_files.cpp
+  marking/marker_list_dock.cpp
+  marking/marker_table_model.cpp
+  marking/marking_tools.cpp
+  marking/marking_workbench.cpp
+  marking/tool_cursors.cpp
   recent_files.cpp
 )
 set_target_properties(pf_gui_app PROPERTIES AUTOMOC ON)
@@ -16,8 +24,8 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_common Qt5::Widgets
-  PRIVATE pf_warnings)
+  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_common Qt5::Widgets
+  PRIVATE ${VTK_LIBRARIES} pf_warnings)
 
 add_executable(plasticfit main.cpp)
 set_target_properties(plasticfit PROPERTIES AUTOMOC ON)

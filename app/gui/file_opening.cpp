@@ -3,6 +3,7 @@
 #include "app/gui/dicom_series_dialog.h"
 #include "app/gui/file_kinds.h"
 #include "app/gui/main_window.h"
+#include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
@@ -73,6 +74,7 @@ bool MainWindow::openMesh(const QString& path) {
   try {
     const BusyCursor busy;
     const Mesh mesh = read_mesh(path.toStdString());
+    marking_->noteMeshFile(path);
     scene_->addMesh(mesh, QFileInfo(path).fileName());
   } catch (const std::exception& error) {
     reportError(QString("Could not open the mesh.\n%1").arg(QString::fromStdString(error.what())));

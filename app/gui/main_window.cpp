@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
@@ -25,7 +26,15 @@ const char* const mouse_and_keys_help =
     "Shift + left drag: window/level (right = wider window, up = brighter)<br>"
     "Middle drag: pan &nbsp; Right drag or Ctrl + wheel: zoom<br>"
     "R: reset all views<br><br>"
-    "<b>3D view</b><br>Left drag: rotate &nbsp; Middle drag: pan &nbsp; Wheel or right drag: zoom";
+    "<b>3D view</b><br>Left drag: rotate &nbsp; Middle drag: pan &nbsp; Wheel or right drag: "
+    "zoom<br><br>"
+    "<b>Marking</b> (Markers menu and toolbar; Esc: back to navigating)<br>"
+    "L: landmark pair: click the template (3D, or its contour in a slice), then the scan point<br>"
+    "I: ICP marker: click on the organ boundary in a slice view<br>"
+    "A: attachment: paint the insertion region on a bone in the 3D view<br>"
+    "A click that moves less than a few pixels places at the press point; a longer drag pans "
+    "(slices) or rotates (3D) and places nothing. Drag a marker to move it (tool of its kind "
+    "active). Ctrl+Z / Ctrl+Shift+Z: undo / redo.";
 
 }  // namespace
 
@@ -52,6 +61,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(views_->sliceView(orientation), &SliceView::hovered, this, &MainWindow::showHovered);
 
   createMenus();
+  marking_ = new MarkingWorkbench(this, scene_, views_,
+                                  [this](const QString& path) { return openMesh(path); });
+  connect(marking_, &MarkingWorkbench::error, this, &MainWindow::reportError);
+  connect(marking_, &MarkingWorkbench::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 8000); });
 }
 
 MainWindow::~MainWindow() = default;

@@ -14,6 +14,7 @@ class QDockWidget;
 namespace pf {
 
 class FourUpView;
+class MarkingWorkbench;
 class ViewerScene;
 
 class MainWindow : public QMainWindow {
@@ -25,6 +26,8 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene() const { return scene_; }
   FourUpView* views() const { return views_; }
+  // Markers: the document (undo stack, markers for a fit), tools, list dock and marker files.
+  MarkingWorkbench* marking() const { return marking_; }
 
   // Each returns false after telling the user why (a message box naming the file).
   bool openVolume(const QString& path, const QString& series_uid = {});
@@ -53,6 +56,7 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene_;
   FourUpView* views_;
+  MarkingWorkbench* marking_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QLabel* position_label_ = nullptr;
   QDockWidget* messages_dock_ = nullptr;
