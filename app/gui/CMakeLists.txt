@@ -24,7 +24,7 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_common Qt5::Widgets
+  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
   PRIVATE ${VTK_LIBRARIES} pf_warnings)
 
 add_executable(plasticfit main.cpp)

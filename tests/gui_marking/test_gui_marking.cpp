@@ -100,7 +100,7 @@ class GuiMarkingTest : public QObject {
     shot("landmark2");
     planned.push_back(placeLandmarkOnContour(SliceOrientation::Sagittal, front, {0, 8, 7}));
     shot("landmark3");
-    const auto& landmarks = document()->markers(organ, MarkerKind::Landmark);
+    const auto& landmarks = document()->markers(organ, MarkerKind::landmark);
     QCOMPARE(landmarks.size(), std::size_t(3));
 
     // Ten ICP markers on the template's boundary, in all three slice views.
@@ -117,7 +117,7 @@ class GuiMarkingTest : public QObject {
       scene()->setCursor(v);  // scroll to the vertex's slice
       const QPoint at = view->positionOfLps(v);
       left_click(view->renderArea(), at);
-      const auto& icp = document()->markers(organ, MarkerKind::Icp);
+      const auto& icp = document()->markers(organ, MarkerKind::icp);
       QCOMPARE(icp.size(), std::size_t(k + 1));
       QVERIFY2((icp.back().position - view->lpsAtPosition(at)).norm() < 1e-9,
                "an ICP marker is not where the click was");
@@ -127,7 +127,7 @@ class GuiMarkingTest : public QObject {
     shot("ten_icp_markers");
 
     // Move one by dragging it in the axial view; undo and redo with the keyboard.
-    const MarkerId moved = document()->markers(organ, MarkerKind::Icp)[4].id;
+    const MarkerId moved = document()->markers(organ, MarkerKind::icp)[4].id;
     const Eigen::Vector3d before = document()->marker(moved)->position;
     scene()->setCursor(before);
     SliceView* axial = slice(SliceOrientation::Axial);
@@ -186,7 +186,7 @@ class GuiMarkingTest : public QObject {
     const Eigen::Vector3d meant = coronal->lpsAtPosition(press);
     left_drag(area, {press, press + QPoint(2, 1), press + QPoint(3, 2)});
     const int organ = tools()->activeOrgan();
-    const auto& icp = document()->markers(organ, MarkerKind::Icp);
+    const auto& icp = document()->markers(organ, MarkerKind::icp);
     QCOMPARE(icp.size(), std::size_t(1));
     EXPECT_NEAR_MM(icp[0].position, meant, 1e-9);
     shot("jittery_click");
@@ -279,7 +279,7 @@ class GuiMarkingTest : public QObject {
     QVERIFY(hit.has_value());
     const std::vector<int> expected = picker.verticesWithin(hit->point, tools()->brushRadius());
     QVERIFY(expected.size() >= 3);
-    const auto& attachments = document()->markers(organ, MarkerKind::Attachment);
+    const auto& attachments = document()->markers(organ, MarkerKind::attachment);
     QCOMPARE(attachments.size(), expected.size());
     for (std::size_t k = 0; k < expected.size(); ++k) {
       QCOMPARE(attachments[k].bone, std::string("femur.ply"));
@@ -318,11 +318,11 @@ class GuiMarkingTest : public QObject {
     const QPoint centre(area->width() / 2, area->height() / 2);
     for (const QPoint& offset : {QPoint(-40, 0), QPoint(0, 30), QPoint(45, -20)})
       left_click(area, centre + offset);
-    const auto& icp = document()->markers(organ, MarkerKind::Icp);
+    const auto& icp = document()->markers(organ, MarkerKind::icp);
     QCOMPARE(icp.size(), std::size_t(3));
     MarkerListDock* dock = window_->marking()->dock();
-    QTableView* table = dock->table(MarkerKind::Icp);
-    MarkerTableModel* model = dock->model(MarkerKind::Icp);
+    QTableView* table = dock->table(MarkerKind::icp);
+    MarkerTableModel* model = dock->model(MarkerKind::icp);
     QCOMPARE(table->model()->rowCount(), 3);
 
     // Selecting a row selects the marker; clicking a marker in a view selects its row.
@@ -392,14 +392,14 @@ class GuiMarkingTest : public QObject {
     for (const QPoint& offset : {QPoint(-50, 0), QPoint(0, 40), QPoint(50, -30)})
       left_click(area, centre + offset);
     document()->setSelection({});
-    const auto& icp = document()->markers(organ, MarkerKind::Icp);
-    document()->setMarkerErrors(organ, MarkerKind::Icp, {0.4, 2.75, 1.1});
-    QTableView* table = window_->marking()->dock()->table(MarkerKind::Icp);
+    const auto& icp = document()->markers(organ, MarkerKind::icp);
+    document()->setMarkerErrors(organ, MarkerKind::icp, {0.4, 2.75, 1.1});
+    QTableView* table = window_->marking()->dock()->table(MarkerKind::icp);
     table->sortByColumn(MarkerTableModel::Error, Qt::DescendingOrder);
     QCOMPARE(table->model()->index(0, MarkerTableModel::Error).data().toString(), QString("2.75"));
     QCOMPARE(table->model()->index(0, MarkerTableModel::Label).data().toString(), QString("I2"));
     QCOMPARE(table->model()->index(2, MarkerTableModel::Label).data().toString(), QString("I1"));
-    QCOMPARE(document()->worstMarker(organ, MarkerKind::Icp), icp[1].id);
+    QCOMPARE(document()->worstMarker(organ, MarkerKind::icp), icp[1].id);
 
     const QImage image = axial->renderedImage();
     image.save(output_dir + "/worst_error_axial.png");
@@ -483,7 +483,8 @@ class GuiMarkingTest : public QObject {
     scene()->setCursor(template_point);
     const QPoint at = view->positionOfLps(template_point + offset);
     left_click(view->renderArea(), at);
-    const Marker& placed = document()->markers(tools()->activeOrgan(), MarkerKind::Landmark).back();
+    const MarkerRecord& placed =
+        document()->markers(tools()->activeOrgan(), MarkerKind::landmark).back();
     [&] { EXPECT_NEAR_MM(placed.position, view->lpsAtPosition(at), 1e-9); }();
     [&] { EXPECT_NEAR_MM(placed.position, template_point + offset, pixel(view)); }();
     return {placed.template_point, placed.position};
@@ -494,9 +495,9 @@ class GuiMarkingTest : public QObject {
     SliceView* view = slice(orientation);
     scene()->setCursor(vertex);
     const std::size_t count =
-        document()->markers(tools()->activeOrgan(), MarkerKind::Landmark).size();
+        document()->markers(tools()->activeOrgan(), MarkerKind::landmark).size();
     left_click(view->renderArea(), view->positionOfLps(vertex));
-    const auto& landmarks = document()->markers(tools()->activeOrgan(), MarkerKind::Landmark);
+    const auto& landmarks = document()->markers(tools()->activeOrgan(), MarkerKind::landmark);
     [&] { QCOMPARE(landmarks.size(), count + 1); }();
     [&] { EXPECT_NEAR_MM(landmarks.back().template_point, vertex, 1.5 * pixel(view)); }();
     return clickScanPoint(orientation, landmarks.back().template_point, offset);
@@ -511,7 +512,7 @@ class GuiMarkingTest : public QObject {
     const Eigen::Vector3d vertex = extremeVertex((near_point - far_point).normalized());
     const QPoint at = view->positionOfLps(vertex);
     left_click(view->renderArea(), at);
-    const auto& landmarks = document()->markers(tools()->activeOrgan(), MarkerKind::Landmark);
+    const auto& landmarks = document()->markers(tools()->activeOrgan(), MarkerKind::landmark);
     const SurfacePicker picker(scene()->meshSurface(0));
     view->rayAtPosition(at, &near_point, &far_point);
     const auto hit = picker.firstHit(near_point, far_point);

@@ -60,13 +60,13 @@ TEST(MarkerDocument, DeleteRenameLockAndImportUndo) {
   const MarkerId i2 = document.placeIcpMarker(organ, b);
   const MarkerId i3 = document.placeIcpMarker(organ, c);
   document.removeMarkers({i1, i3});
-  ASSERT_EQ(document.markers(organ, MarkerKind::Icp).size(), 1u);
+  ASSERT_EQ(document.markers(organ, MarkerKind::icp).size(), 1u);
   // A new marker does not reuse a deleted marker's label.
   const MarkerId i4 = document.placeIcpMarker(organ, c);
   EXPECT_EQ(document.marker(i4)->label, "I3");
   document.undoStack()->undo();
   document.undoStack()->undo();
-  const auto& icp = document.markers(organ, MarkerKind::Icp);
+  const auto& icp = document.markers(organ, MarkerKind::icp);
   ASSERT_EQ(icp.size(), 3u);
   EXPECT_EQ(icp[0].id, i1);  // back at their places
   EXPECT_EQ(icp[1].id, i2);
@@ -86,14 +86,14 @@ TEST(MarkerDocument, DeleteRenameLockAndImportUndo) {
   imported.landmarks.push_back({"q", b, c, true});
   const std::vector<MarkerId> ids = document.importMarkers(organ, imported, "file.mrk.json");
   ASSERT_EQ(ids.size(), 2u);
-  const Marker& landmark = document.markers(organ, MarkerKind::Landmark).front();
+  const MarkerRecord& landmark = document.markers(organ, MarkerKind::landmark).front();
   EXPECT_EQ(landmark.template_point, b);
   EXPECT_EQ(landmark.position, c);
   EXPECT_TRUE(landmark.locked);
   EXPECT_EQ(document.undoStack()->undoText(), "Import 2 markers from file.mrk.json");
   document.undoStack()->undo();
   EXPECT_EQ(document.marker(ids[0]), nullptr);
-  EXPECT_TRUE(document.markers(organ, MarkerKind::Landmark).empty());
+  EXPECT_TRUE(document.markers(organ, MarkerKind::landmark).empty());
 }
 
 TEST(MarkerDocument, FitErrorsFollowTheMarkersOfTheFit) {
@@ -102,26 +102,26 @@ TEST(MarkerDocument, FitErrorsFollowTheMarkersOfTheFit) {
   const MarkerId pending = document.placeLandmarkTemplatePoint(organ, a);  // not in a fit
   const MarkerId i1 = document.placeIcpMarker(organ, a);
   const MarkerId i2 = document.placeIcpMarker(organ, b);
-  EXPECT_THROW(document.setMarkerErrors(organ, MarkerKind::Landmark, {1.0}), std::invalid_argument);
-  EXPECT_NO_THROW(document.setMarkerErrors(organ, MarkerKind::Landmark, {}));
-  EXPECT_EQ(document.markerSetIds(organ, MarkerKind::Icp), (std::vector<MarkerId>{i1, i2}));
-  document.setMarkerErrors(organ, MarkerKind::Icp, {0.5, 2.5});
-  EXPECT_EQ(document.worstMarker(organ, MarkerKind::Icp), i2);
+  EXPECT_THROW(document.setMarkerErrors(organ, MarkerKind::landmark, {1.0}), std::invalid_argument);
+  EXPECT_NO_THROW(document.setMarkerErrors(organ, MarkerKind::landmark, {}));
+  EXPECT_EQ(document.markerSetIds(organ, MarkerKind::icp), (std::vector<MarkerId>{i1, i2}));
+  document.setMarkerErrors(organ, MarkerKind::icp, {0.5, 2.5});
+  EXPECT_EQ(document.worstMarker(organ, MarkerKind::icp), i2);
   EXPECT_EQ(document.marker(i1)->error, 0.5);
   EXPECT_FALSE(document.marker(pending)->hasError());
   document.renameMarker(i2, "kept");  // not a move: the error stays
   EXPECT_EQ(document.marker(i2)->error, 2.5);
   document.moveMarker(i2, MarkerEnd::Scan, c);
   EXPECT_FALSE(document.marker(i2)->hasError());
-  EXPECT_EQ(document.worstMarker(organ, MarkerKind::Icp), i1);
+  EXPECT_EQ(document.worstMarker(organ, MarkerKind::icp), i1);
 }
 
 TEST(MarkerDocument, AttachmentsKeepTheirBoneVertices) {
   MarkerDocument document;
   const int organ = document.addOrgan("muscle.obj");
-  std::vector<Marker> stroke(2);
+  std::vector<MarkerRecord> stroke(2);
   for (int k = 0; k < 2; ++k) {
-    stroke[k].kind = MarkerKind::Attachment;
+    stroke[k].kind = MarkerKind::attachment;
     stroke[k].bone = "femur.obj";
     stroke[k].bone_vertex = 10 + k;
     stroke[k].template_point = a + Eigen::Vector3d(k, 0, 0);

@@ -19,11 +19,11 @@ namespace pf {
 
 QColor MarkerColors::of(MarkerKind kind, MarkerEnd end) {
   switch (kind) {
-    case MarkerKind::Landmark:
+    case MarkerKind::landmark:
       return end == MarkerEnd::Template ? QColor(255, 150, 0) : QColor(170, 255, 0);
-    case MarkerKind::Icp:
+    case MarkerKind::icp:
       return QColor(0, 200, 255);
-    case MarkerKind::Attachment:
+    case MarkerKind::attachment:
       return QColor(190, 120, 255);
   }
   return QColor(255, 255, 255);
@@ -82,12 +82,12 @@ struct MarkerDisplay::Impl {
     for (int organ = 0; organ < document->organCount(); ++organ)
       for (MarkerKind kind : all_marker_kinds) {
         const MarkerId worst = document->worstMarker(organ, kind);
-        for (const Marker& m : document->markers(organ, kind)) {
+        for (const MarkerRecord& m : document->markers(organ, kind)) {
           const bool selected = document->isSelected(m.id);
           const bool highlighted = selected || m.id == worst;
           for (MarkerEnd end : {MarkerEnd::Template, MarkerEnd::Scan}) {
             const bool pair_end = end == MarkerEnd::Template;
-            if (pair_end && kind != MarkerKind::Landmark) continue;
+            if (pair_end && kind != MarkerKind::landmark) continue;
             const Eigen::Vector3d& p = pair_end ? m.template_point : m.position;
             if (!on_view(p)) continue;
             const QColor color = selected        ? MarkerColors::selected()
@@ -96,7 +96,7 @@ struct MarkerDisplay::Impl {
             dots.push_back({drawn_at(p), color, highlighted});
             view.shown.push_back({m.id, organ, kind, end, p});
           }
-          if (kind == MarkerKind::Landmark && m.hasPosition() && m.hasTemplatePoint() &&
+          if (kind == MarkerKind::landmark && m.hasPosition() && m.hasTemplatePoint() &&
               (on_view(m.position) || on_view(m.template_point)))
             links.push_back(
                 {drawn_at(m.template_point), drawn_at(m.position), MarkerColors::link()});
@@ -115,7 +115,7 @@ struct MarkerDisplay::Impl {
       }
   }
 
-  // Marker edits come in bursts (a stroke, an undo of many): render once after them.
+  // MarkerRecord edits come in bursts (a stroke, an undo of many): render once after them.
   void requestRender() {
     if (render_pending) return;
     render_pending = true;

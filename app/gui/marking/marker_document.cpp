@@ -10,11 +10,11 @@ namespace pf {
 
 const char* marker_kind_name(MarkerKind kind) {
   switch (kind) {
-    case MarkerKind::Landmark:
+    case MarkerKind::landmark:
       return "landmark";
-    case MarkerKind::Icp:
+    case MarkerKind::icp:
       return "ICP marker";
-    case MarkerKind::Attachment:
+    case MarkerKind::attachment:
       return "attachment";
   }
   return "marker";
@@ -24,11 +24,11 @@ namespace {
 
 const char* label_prefix(MarkerKind kind) {
   switch (kind) {
-    case MarkerKind::Landmark:
+    case MarkerKind::landmark:
       return "L";
-    case MarkerKind::Icp:
+    case MarkerKind::icp:
       return "I";
-    case MarkerKind::Attachment:
+    case MarkerKind::attachment:
       return "A";
   }
   return "M";
@@ -49,21 +49,25 @@ class MarkerEdit : public QUndoCommand {
 
  protected:
   MarkerDocument* document_;
-  void insert(int organ, std::size_t index, const Marker& m) { document_->insert(organ, index, m); }
+  void insert(int organ, std::size_t index, const MarkerRecord& m) {
+    document_->insert(organ, index, m);
+  }
   void erase(MarkerId id) { document_->erase(id); }
-  void replace(const Marker& m) { document_->replace(m); }
-  std::vector<Marker>& list(int organ, MarkerKind kind) { return document_->list(organ, kind); }
-  Marker* find(MarkerId id, int* organ) { return document_->find(id, organ); }
+  void replace(const MarkerRecord& m) { document_->replace(m); }
+  std::vector<MarkerRecord>& list(int organ, MarkerKind kind) {
+    return document_->list(organ, kind);
+  }
+  MarkerRecord* find(MarkerId id, int* organ) { return document_->find(id, organ); }
 };
 
 namespace {
 
 class AddMarkers : public MarkerEdit {
  public:
-  AddMarkers(MarkerDocument* d, int organ, std::vector<Marker> markers, const QString& text)
+  AddMarkers(MarkerDocument* d, int organ, std::vector<MarkerRecord> markers, const QString& text)
       : MarkerEdit(d, text), organ_(organ), markers_(std::move(markers)) {}
   void redo() override {
-    for (const Marker& m : markers_) insert(organ_, list(organ_, m.kind).size(), m);
+    for (const MarkerRecord& m : markers_) insert(organ_, list(organ_, m.kind).size(), m);
   }
   void undo() override {
     for (auto m = markers_.rbegin(); m != markers_.rend(); ++m) erase(m->id);
@@ -71,7 +75,7 @@ class AddMarkers : public MarkerEdit {
 
  private:
   int organ_;
-  std::vector<Marker> markers_;
+  std::vector<MarkerRecord> markers_;
 };
 
 class RemoveMarkers : public MarkerEdit {
@@ -82,9 +86,9 @@ class RemoveMarkers : public MarkerEdit {
     removed_.clear();
     for (MarkerId id : ids_) {
       int organ = -1;
-      const Marker* m = find(id, &organ);
+      const MarkerRecord* m = find(id, &organ);
       if (!m) continue;
-      const std::vector<Marker>& markers = list(organ, m->kind);
+      const std::vector<MarkerRecord>& markers = list(organ, m->kind);
       const auto index = static_cast<std::size_t>(m - markers.data());
       removed_.push_back({organ, index, *m});
       erase(id);
@@ -100,7 +104,7 @@ class RemoveMarkers : public MarkerEdit {
   struct Removed {
     int organ;
     std::size_t index;
-    Marker marker;
+    MarkerRecord marker;
   };
   std::vector<MarkerId> ids_;
   std::vector<Removed> removed_;
@@ -108,18 +112,18 @@ class RemoveMarkers : public MarkerEdit {
 
 class ChangeMarkers : public MarkerEdit {
  public:
-  ChangeMarkers(MarkerDocument* d, std::vector<Marker> before, std::vector<Marker> after,
-                const QString& text)
+  ChangeMarkers(MarkerDocument* d, std::vector<MarkerRecord> before,
+                std::vector<MarkerRecord> after, const QString& text)
       : MarkerEdit(d, text), before_(std::move(before)), after_(std::move(after)) {}
   void redo() override {
-    for (const Marker& m : after_) replace(m);
+    for (const MarkerRecord& m : after_) replace(m);
   }
   void undo() override {
-    for (const Marker& m : before_) replace(m);
+    for (const MarkerRecord& m : before_) replace(m);
   }
 
  private:
-  std::vector<Marker> before_, after_;
+  std::vector<MarkerRecord> before_, after_;
 };
 
 }  // namespace
@@ -148,18 +152,18 @@ int MarkerDocument::addOrgan(const QString& name) {
   return organCount() - 1;
 }
 
-const std::vector<Marker>& MarkerDocument::markers(int organ, MarkerKind kind) const {
+const std::vector<MarkerRecord>& MarkerDocument::markers(int organ, MarkerKind kind) const {
   return organs_.at(organ).markers[static_cast<int>(kind)];
 }
 
-std::vector<Marker>& MarkerDocument::list(int organ, MarkerKind kind) {
+std::vector<MarkerRecord>& MarkerDocument::list(int organ, MarkerKind kind) {
   return organs_.at(organ).markers[static_cast<int>(kind)];
 }
 
-Marker* MarkerDocument::find(MarkerId id, int* organ) {
+MarkerRecord* MarkerDocument::find(MarkerId id, int* organ) {
   for (std::size_t o = 0; o < organs_.size(); ++o)
     for (auto& markers : organs_[o].markers)
-      for (Marker& m : markers)
+      for (MarkerRecord& m : markers)
         if (m.id == id) {
           if (organ) *organ = static_cast<int>(o);
           return &m;
@@ -167,7 +171,7 @@ Marker* MarkerDocument::find(MarkerId id, int* organ) {
   return nullptr;
 }
 
-const Marker* MarkerDocument::marker(MarkerId id) const {
+const MarkerRecord* MarkerDocument::marker(MarkerId id) const {
   return const_cast<MarkerDocument*>(this)->find(id);
 }
 
@@ -181,7 +185,7 @@ std::string MarkerDocument::nextLabel(int organ, MarkerKind kind, int offset) co
   // One past the largest number in use, so a deleted marker's label is not handed out again.
   const std::string prefix = label_prefix(kind);
   int largest = 0;
-  for (const Marker& m : markers(organ, kind)) {
+  for (const MarkerRecord& m : markers(organ, kind)) {
     if (m.label.size() <= prefix.size() || m.label.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string digits = m.label.substr(prefix.size());
     if (std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
@@ -191,15 +195,15 @@ std::string MarkerDocument::nextLabel(int organ, MarkerKind kind, int offset) co
   return prefix + std::to_string(largest + 1 + offset);
 }
 
-Marker MarkerDocument::newMarker(MarkerKind kind) {
-  Marker m;
+MarkerRecord MarkerDocument::newMarker(MarkerKind kind) {
+  MarkerRecord m;
   m.id = next_id_++;
   m.kind = kind;
   return m;
 }
 
-void MarkerDocument::insert(int organ, std::size_t index, const Marker& marker) {
-  std::vector<Marker>& markers = list(organ, marker.kind);
+void MarkerDocument::insert(int organ, std::size_t index, const MarkerRecord& marker) {
+  std::vector<MarkerRecord>& markers = list(organ, marker.kind);
   markers.insert(markers.begin() + static_cast<std::ptrdiff_t>(std::min(index, markers.size())),
                  marker);
   emit markersChanged(organ);
@@ -207,9 +211,9 @@ void MarkerDocument::insert(int organ, std::size_t index, const Marker& marker) 
 
 void MarkerDocument::erase(MarkerId id) {
   int organ = -1;
-  const Marker* m = find(id, &organ);
+  const MarkerRecord* m = find(id, &organ);
   if (!m) return;
-  std::vector<Marker>& markers = list(organ, m->kind);
+  std::vector<MarkerRecord>& markers = list(organ, m->kind);
   markers.erase(markers.begin() + (m - markers.data()));
   const auto selected = std::find(selection_.begin(), selection_.end(), id);
   const bool was_selected = selected != selection_.end();
@@ -218,23 +222,23 @@ void MarkerDocument::erase(MarkerId id) {
   if (was_selected) emit selectionChanged();
 }
 
-void MarkerDocument::replace(const Marker& marker) {
+void MarkerDocument::replace(const MarkerRecord& marker) {
   int organ = -1;
-  Marker* current = find(marker.id, &organ);
+  MarkerRecord* current = find(marker.id, &organ);
   if (!current) return;
   // An error belongs to the positions it was measured at.
   const double error = same_point(current->position, marker.position) &&
                                same_point(current->template_point, marker.template_point)
                            ? current->error
-                           : Marker().error;
+                           : MarkerRecord().error;
   *current = marker;
   current->error = error;
   emit markersChanged(organ);
 }
 
 MarkerId MarkerDocument::placeIcpMarker(int organ, const Eigen::Vector3d& lps) {
-  Marker m = newMarker(MarkerKind::Icp);
-  m.label = nextLabel(organ, MarkerKind::Icp);
+  MarkerRecord m = newMarker(MarkerKind::icp);
+  m.label = nextLabel(organ, MarkerKind::icp);
   m.position = lps;
   undo_stack_->push(
       new AddMarkers(this, organ, {m}, "Place ICP marker " + QString::fromStdString(m.label)));
@@ -242,8 +246,8 @@ MarkerId MarkerDocument::placeIcpMarker(int organ, const Eigen::Vector3d& lps) {
 }
 
 MarkerId MarkerDocument::placeLandmarkTemplatePoint(int organ, const Eigen::Vector3d& lps) {
-  Marker m = newMarker(MarkerKind::Landmark);
-  m.label = nextLabel(organ, MarkerKind::Landmark);
+  MarkerRecord m = newMarker(MarkerKind::landmark);
+  m.label = nextLabel(organ, MarkerKind::landmark);
   m.template_point = lps;
   undo_stack_->push(new AddMarkers(this, organ, {m},
                                    "Place template point of " + QString::fromStdString(m.label)));
@@ -251,25 +255,25 @@ MarkerId MarkerDocument::placeLandmarkTemplatePoint(int organ, const Eigen::Vect
 }
 
 void MarkerDocument::placeLandmarkScanPoint(MarkerId id, const Eigen::Vector3d& lps) {
-  const Marker* m = marker(id);
+  const MarkerRecord* m = marker(id);
   if (!m) return;
-  Marker after = *m;
+  MarkerRecord after = *m;
   after.position = lps;
   undo_stack_->push(new ChangeMarkers(this, {*m}, {after},
                                       "Place scan point of " + QString::fromStdString(m->label)));
 }
 
 MarkerId MarkerDocument::pendingLandmark(int organ) const {
-  const std::vector<Marker>& landmarks = markers(organ, MarkerKind::Landmark);
+  const std::vector<MarkerRecord>& landmarks = markers(organ, MarkerKind::landmark);
   return !landmarks.empty() && !landmarks.back().hasPosition() ? landmarks.back().id : 0;
 }
 
-std::vector<MarkerId> MarkerDocument::addMarkers(int organ, std::vector<Marker> markers,
+std::vector<MarkerId> MarkerDocument::addMarkers(int organ, std::vector<MarkerRecord> markers,
                                                  const QString& text) {
   std::array<int, 3> offsets{};
   std::vector<MarkerId> ids;
-  for (Marker& m : markers) {
-    const Marker fresh = newMarker(m.kind);
+  for (MarkerRecord& m : markers) {
+    const MarkerRecord fresh = newMarker(m.kind);
     m.id = fresh.id;
     if (m.label.empty()) m.label = nextLabel(organ, m.kind, offsets[static_cast<int>(m.kind)]++);
     ids.push_back(m.id);
@@ -279,9 +283,9 @@ std::vector<MarkerId> MarkerDocument::addMarkers(int organ, std::vector<Marker> 
 }
 
 bool MarkerDocument::moveMarker(MarkerId id, MarkerEnd end, const Eigen::Vector3d& lps) {
-  const Marker* m = marker(id);
+  const MarkerRecord* m = marker(id);
   if (!m || m->locked) return false;
-  Marker after = *m;
+  MarkerRecord after = *m;
   (end == MarkerEnd::Scan ? after.position : after.template_point) = lps;
   undo_stack_->push(
       new ChangeMarkers(this, {*m}, {after}, "Move " + QString::fromStdString(m->label)));
@@ -289,17 +293,17 @@ bool MarkerDocument::moveMarker(MarkerId id, MarkerEnd end, const Eigen::Vector3
 }
 
 void MarkerDocument::previewMove(MarkerId id, MarkerEnd end, const Eigen::Vector3d& lps) {
-  Marker* m = find(id);
+  MarkerRecord* m = find(id);
   if (!m || m->locked) return;
-  Marker after = *m;
+  MarkerRecord after = *m;
   (end == MarkerEnd::Scan ? after.position : after.template_point) = lps;
   replace(after);
 }
 
-void MarkerDocument::finishMove(MarkerId id, const Marker& before) {
-  const Marker* m = marker(id);
+void MarkerDocument::finishMove(MarkerId id, const MarkerRecord& before) {
+  const MarkerRecord* m = marker(id);
   if (!m) return;
-  const Marker after = *m;
+  const MarkerRecord after = *m;
   if (same_point(after.position, before.position) &&
       same_point(after.template_point, before.template_point))
     return;
@@ -308,9 +312,9 @@ void MarkerDocument::finishMove(MarkerId id, const Marker& before) {
 }
 
 void MarkerDocument::renameMarker(MarkerId id, const std::string& label) {
-  const Marker* m = marker(id);
+  const MarkerRecord* m = marker(id);
   if (!m || m->label == label) return;
-  Marker after = *m;
+  MarkerRecord after = *m;
   after.label = label;
   undo_stack_->push(
       new ChangeMarkers(this, {*m}, {after},
@@ -319,9 +323,9 @@ void MarkerDocument::renameMarker(MarkerId id, const std::string& label) {
 }
 
 void MarkerDocument::setMarkerLocked(MarkerId id, bool locked) {
-  const Marker* m = marker(id);
+  const MarkerRecord* m = marker(id);
   if (!m || m->locked == locked) return;
-  Marker after = *m;
+  MarkerRecord after = *m;
   after.locked = locked;
   undo_stack_->push(new ChangeMarkers(
       this, {*m}, {after},
@@ -339,10 +343,10 @@ void MarkerDocument::removeMarkers(const std::vector<MarkerId>& ids) {
   undo_stack_->push(new RemoveMarkers(this, std::move(existing), text));
 }
 
-void MarkerDocument::changeMarkers(const std::vector<Marker>& changed, const QString& text) {
-  std::vector<Marker> before, after;
-  for (const Marker& m : changed) {
-    const Marker* current = marker(m.id);
+void MarkerDocument::changeMarkers(const std::vector<MarkerRecord>& changed, const QString& text) {
+  std::vector<MarkerRecord> before, after;
+  for (const MarkerRecord& m : changed) {
+    const MarkerRecord* current = marker(m.id);
     if (!current) continue;
     before.push_back(*current);
     after.push_back(m);
@@ -352,10 +356,10 @@ void MarkerDocument::changeMarkers(const std::vector<Marker>& changed, const QSt
 
 std::vector<MarkerId> MarkerDocument::importMarkers(int organ, const MarkerSet& set,
                                                     const QString& source) {
-  std::vector<Marker> imported;
+  std::vector<MarkerRecord> imported;
   const auto add_pairs = [&](const std::vector<MarkerPair>& pairs, MarkerKind kind) {
     for (const MarkerPair& pair : pairs) {
-      Marker m;
+      MarkerRecord m;
       m.kind = kind;
       m.label = pair.label;
       m.template_point = pair.template_point;
@@ -364,34 +368,34 @@ std::vector<MarkerId> MarkerDocument::importMarkers(int organ, const MarkerSet& 
       imported.push_back(m);
     }
   };
-  add_pairs(set.landmarks, MarkerKind::Landmark);
+  add_pairs(set.landmarks, MarkerKind::landmark);
   for (const MarkerPoint& point : set.icp) {
-    Marker m;
-    m.kind = MarkerKind::Icp;
+    MarkerRecord m;
+    m.kind = MarkerKind::icp;
     m.label = point.label;
     m.position = point.position;
     m.locked = point.locked;
     imported.push_back(m);
   }
-  add_pairs(set.attachments, MarkerKind::Attachment);
+  add_pairs(set.attachments, MarkerKind::attachment);
   return addMarkers(organ, std::move(imported),
                     QString("Import %1 markers from %2").arg(imported.size()).arg(source));
 }
 
 MarkerSet MarkerDocument::markerSet(int organ) const {
   MarkerSet set;
-  for (const Marker& m : markers(organ, MarkerKind::Landmark))
+  for (const MarkerRecord& m : markers(organ, MarkerKind::landmark))
     if (m.complete()) set.landmarks.push_back({m.label, m.template_point, m.position, m.locked});
-  for (const Marker& m : markers(organ, MarkerKind::Icp))
+  for (const MarkerRecord& m : markers(organ, MarkerKind::icp))
     if (m.complete()) set.icp.push_back({m.label, m.position, m.locked});
-  for (const Marker& m : markers(organ, MarkerKind::Attachment))
+  for (const MarkerRecord& m : markers(organ, MarkerKind::attachment))
     if (m.complete()) set.attachments.push_back({m.label, m.template_point, m.position, m.locked});
   return set;
 }
 
 std::vector<MarkerId> MarkerDocument::markerSetIds(int organ, MarkerKind kind) const {
   std::vector<MarkerId> ids;
-  for (const Marker& m : markers(organ, kind))
+  for (const MarkerRecord& m : markers(organ, kind))
     if (m.complete()) ids.push_back(m.id);
   return ids;
 }
@@ -409,14 +413,14 @@ void MarkerDocument::setMarkerErrors(int organ, MarkerKind kind,
 
 void MarkerDocument::clearMarkerErrors(int organ) {
   for (auto& markers : organs_.at(organ).markers)
-    for (Marker& m : markers) m.error = Marker().error;
+    for (MarkerRecord& m : markers) m.error = MarkerRecord().error;
   emit errorsChanged(organ);
 }
 
 MarkerId MarkerDocument::worstMarker(int organ, MarkerKind kind) const {
   MarkerId worst = 0;
   double largest = -1.0;
-  for (const Marker& m : markers(organ, kind))
+  for (const MarkerRecord& m : markers(organ, kind))
     if (m.hasError() && m.error > largest) {
       largest = m.error;
       worst = m.id;
@@ -442,7 +446,7 @@ void MarkerDocument::restore(std::vector<Organ> organs) {
   organs_ = std::move(organs);
   for (Organ& organ : organs_)
     for (auto& markers : organ.markers)
-      for (Marker& m : markers) m.id = next_id_++;
+      for (MarkerRecord& m : markers) m.id = next_id_++;
   selection_.clear();
   undo_stack_->clear();
   emit organsChanged();

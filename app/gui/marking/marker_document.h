@@ -4,6 +4,7 @@
 // Every edit is one QUndoCommand on undoStack() (Ctrl+Z / Ctrl+Shift+Z); selection and fit
 // errors are view state, not edits. Qt Core/Widgets only (no VTK).
 #include "core/markers.h"
+#include "io/project/project_edit.h"  // pf::MarkerKind, shared with the project journal
 
 #include <Eigen/Core>
 #include <QObject>
@@ -20,9 +21,8 @@ class QUndoStack;
 
 namespace pf {
 
-enum class MarkerKind { Landmark, Icp, Attachment };
-inline constexpr std::array<MarkerKind, 3> all_marker_kinds{MarkerKind::Landmark, MarkerKind::Icp,
-                                                            MarkerKind::Attachment};
+inline constexpr std::array<MarkerKind, 3> all_marker_kinds{MarkerKind::landmark, MarkerKind::icp,
+                                                            MarkerKind::attachment};
 const char* marker_kind_name(MarkerKind kind);  // "landmark", "ICP marker", "attachment"
 
 using MarkerId = std::uint64_t;  // unique within a document, never reused; 0 = none
@@ -30,9 +30,9 @@ using MarkerId = std::uint64_t;  // unique within a document, never reused; 0 = 
 inline const Eigen::Vector3d unset_position =
     Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 
-struct Marker {
+struct MarkerRecord {
   MarkerId id = 0;
-  MarkerKind kind = MarkerKind::Icp;
+  MarkerKind kind = MarkerKind::icp;
   std::string label;
   // ICP marker: the point on the organ boundary in the scan. Landmark: its position in the scan
   // (unset until the second click). Attachment: the bone vertex on the patient's bone.
@@ -49,7 +49,7 @@ struct Marker {
   bool hasTemplatePoint() const { return template_point.allFinite(); }
   bool hasError() const { return error == error; }
   // What a fit can use: both points of a pair, the position of an ICP marker.
-  bool complete() const { return hasPosition() && (kind == MarkerKind::Icp || hasTemplatePoint()); }
+  bool complete() const { return hasPosition() && (kind == MarkerKind::icp || hasTemplatePoint()); }
 };
 
 // Which point of a marker: its position in the scan or (pairs) its point on the template.
@@ -70,9 +70,9 @@ class MarkerDocument : public QObject {
   int organIndex(const QString& name) const;  // -1: none
   int addOrgan(const QString& name);          // the existing index when already there
 
-  const std::vector<Marker>& markers(int organ, MarkerKind kind) const;
-  const Marker* marker(MarkerId id) const;  // nullptr: no such marker (deleted)
-  int organOf(MarkerId id) const;           // -1: none
+  const std::vector<MarkerRecord>& markers(int organ, MarkerKind kind) const;
+  const MarkerRecord* marker(MarkerId id) const;  // nullptr: no such marker (deleted)
+  int organOf(MarkerId id) const;                 // -1: none
 
   // Edits, each one undoable command. Positions are LPS mm. Labels left empty get the next
   // free one of their kind ("L3", "I12", "A7").
@@ -83,21 +83,22 @@ class MarkerDocument : public QObject {
   // The landmark waiting for its scan point (the latest one), or 0.
   MarkerId pendingLandmark(int organ) const;
   // Several new markers of one kind at once (an attachment brush stroke, an import).
-  std::vector<MarkerId> addMarkers(int organ, std::vector<Marker> markers, const QString& text);
+  std::vector<MarkerId> addMarkers(int organ, std::vector<MarkerRecord> markers,
+                                   const QString& text);
   // Returns false (and changes nothing) for a locked or missing marker.
   bool moveMarker(MarkerId id, MarkerEnd end, const Eigen::Vector3d& lps);
   void renameMarker(MarkerId id, const std::string& label);
   void setMarkerLocked(MarkerId id, bool locked);
   void removeMarkers(const std::vector<MarkerId>& ids);
   // Replaces markers (same ids) in one command, e.g. new attachment targets from a bone.
-  void changeMarkers(const std::vector<Marker>& changed, const QString& text);
+  void changeMarkers(const std::vector<MarkerRecord>& changed, const QString& text);
   // Every kind of `markers` appended to `organ` in one command; returns the new ids.
   std::vector<MarkerId> importMarkers(int organ, const MarkerSet& markers, const QString& source);
 
   // A drag shows the marker where the mouse is without an undo step; finishMove() then records
   // the whole drag as one move (or nothing when it ends where it began).
   void previewMove(MarkerId id, MarkerEnd end, const Eigen::Vector3d& lps);
-  void finishMove(MarkerId id, const Marker& before);
+  void finishMove(MarkerId id, const MarkerRecord& before);
 
   // For a fit: the complete markers of an organ in the engine's types, and the ids of the
   // markers behind each list entry (landmarks without their scan point are left out).
@@ -118,7 +119,7 @@ class MarkerDocument : public QObject {
   // undo history.
   struct Organ {
     std::string name;
-    std::array<std::vector<Marker>, 3> markers;  // indexed by MarkerKind
+    std::array<std::vector<MarkerRecord>, 3> markers;  // indexed by MarkerKind
   };
   const std::vector<Organ>& organs() const { return organs_; }
   void restore(std::vector<Organ> organs);
@@ -131,14 +132,14 @@ class MarkerDocument : public QObject {
 
  private:
   friend class MarkerEdit;
-  std::vector<Marker>& list(int organ, MarkerKind kind);
-  Marker* find(MarkerId id, int* organ = nullptr);
+  std::vector<MarkerRecord>& list(int organ, MarkerKind kind);
+  MarkerRecord* find(MarkerId id, int* organ = nullptr);
   std::string nextLabel(int organ, MarkerKind kind, int offset = 0) const;
-  Marker newMarker(MarkerKind kind);
+  MarkerRecord newMarker(MarkerKind kind);
   // The primitive changes the commands make.
-  void insert(int organ, std::size_t index, const Marker& marker);
+  void insert(int organ, std::size_t index, const MarkerRecord& marker);
   void erase(MarkerId id);
-  void replace(const Marker& marker);
+  void replace(const MarkerRecord& marker);
 
   QUndoStack* undo_stack_;
   std::vector<Organ> organs_;

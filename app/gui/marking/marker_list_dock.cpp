@@ -50,8 +50,8 @@ MarkerListDock::MarkerListDock(MarkerDocument* document, MarkingTools* tools, QW
     table->verticalHeader()->hide();
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table->horizontalHeader()->setStretchLastSection(true);
-    if (kind != MarkerKind::Attachment) table->hideColumn(MarkerTableModel::BoneVertex);
-    if (kind == MarkerKind::Icp) table->hideColumn(MarkerTableModel::TemplatePoint);
+    if (kind != MarkerKind::attachment) table->hideColumn(MarkerTableModel::BoneVertex);
+    if (kind == MarkerKind::icp) table->hideColumn(MarkerTableModel::TemplatePoint);
     tabs_->addTab(table, titles[k]);
     connect(table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             [this, kind] { tableSelectionChanged(kind); });

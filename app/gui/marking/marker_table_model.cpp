@@ -34,7 +34,7 @@ void MarkerTableModel::setOrgan(int organ) {
   endResetModel();
 }
 
-const std::vector<Marker>* MarkerTableModel::markers() const {
+const std::vector<MarkerRecord>* MarkerTableModel::markers() const {
   if (organ_ < 0 || organ_ >= document_->organCount()) return nullptr;
   return &document_->markers(organ_, kind_);
 }
@@ -67,9 +67,9 @@ QVariant MarkerTableModel::headerData(int section, Qt::Orientation orientation, 
     case Label:
       return "Label";
     case TemplatePoint:
-      return kind_ == MarkerKind::Attachment ? "Bone point (L, P, S mm)" : "Template (L, P, S mm)";
+      return kind_ == MarkerKind::attachment ? "Bone point (L, P, S mm)" : "Template (L, P, S mm)";
     case Position:
-      return kind_ == MarkerKind::Attachment ? "Target (L, P, S mm)" : "Scan (L, P, S mm)";
+      return kind_ == MarkerKind::attachment ? "Target (L, P, S mm)" : "Scan (L, P, S mm)";
     case BoneVertex:
       return "Bone vertex";
     case Locked:
@@ -83,7 +83,7 @@ QVariant MarkerTableModel::headerData(int section, Qt::Orientation orientation, 
 QVariant MarkerTableModel::data(const QModelIndex& index, int role) const {
   const auto* list = markers();
   if (!list || index.row() >= static_cast<int>(list->size())) return {};
-  const Marker& m = (*list)[index.row()];
+  const MarkerRecord& m = (*list)[index.row()];
   if (role == id_role) return QVariant::fromValue<qulonglong>(m.id);
   const int column = index.column();
   if (role == Qt::CheckStateRole && column == Locked) return m.locked ? Qt::Checked : Qt::Unchecked;

@@ -33,7 +33,7 @@ class MarkerTableModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
  private:
-  const std::vector<Marker>* markers() const;
+  const std::vector<MarkerRecord>* markers() const;
 
   MarkerDocument* document_;
   MarkerKind kind_;

@@ -26,11 +26,11 @@ namespace {
 MarkerKind kind_of(MarkingTool tool) {
   switch (tool) {
     case MarkingTool::Landmark:
-      return MarkerKind::Landmark;
+      return MarkerKind::landmark;
     case MarkingTool::Attachment:
-      return MarkerKind::Attachment;
+      return MarkerKind::attachment;
     default:
-      return MarkerKind::Icp;
+      return MarkerKind::icp;
   }
 }
 
@@ -45,7 +45,7 @@ struct Press {
   int farthest = 0;          // pixels from `start`, the most so far
   Eigen::Vector3d lps;       // the point the press meant (a click places it)
   MarkerHit hit;             // the marker being dragged
-  Marker before;             // ... as it was at the press
+  MarkerRecord before;       // ... as it was at the press
   int bone_mesh = -1;        // the bone being painted
   std::vector<int> brushed;  // its vertices painted by this stroke
 };
@@ -142,9 +142,9 @@ bool MarkingTools::Impl::pressed(QWidget* area, SliceView* slice, QMouseEvent* m
   const MarkerHit hit = display->hitAt(area, mouse->pos(), organ, kind, marker_grab_pixels);
   if (hit) {
     document->setSelection({hit.id});
-    const Marker* m = document->marker(hit.id);
-    const bool movable = slice ? kind != MarkerKind::Attachment
-                               : kind == MarkerKind::Landmark && hit.end == MarkerEnd::Template;
+    const MarkerRecord* m = document->marker(hit.id);
+    const bool movable = slice ? kind != MarkerKind::attachment
+                               : kind == MarkerKind::landmark && hit.end == MarkerEnd::Template;
     if (m->locked && movable) {
       emit self->message(QString("%1 is locked").arg(QString::fromStdString(m->label)));
       return true;
@@ -232,7 +232,7 @@ bool MarkingTools::Impl::released(QMouseEvent* mouse) {
     case Gesture::DragMarker:
       if (click) {
         // A click on a marker selects it; the hand's jitter does not move it.
-        const Marker& b = done.before;
+        const MarkerRecord& b = done.before;
         document->previewMove(done.hit.id, done.hit.end,
                               done.hit.end == MarkerEnd::Scan ? b.position : b.template_point);
       }
@@ -304,15 +304,15 @@ void MarkingTools::Impl::finishBrush() {
   const QString bone_name = scene->meshName(press.bone_mesh);
   const std::string bone = bone_name.toStdString();
   std::set<int> taken;
-  for (const Marker& m : document->markers(organ, MarkerKind::Attachment))
+  for (const MarkerRecord& m : document->markers(organ, MarkerKind::attachment))
     if (m.bone == bone) taken.insert(m.bone_vertex);
   const auto targets = bone_targets.find(bone_name);
   SurfacePicker& surface = picker(press.bone_mesh);
-  std::vector<Marker> added;
+  std::vector<MarkerRecord> added;
   for (int v : std::set<int>(press.brushed.begin(), press.brushed.end())) {
     if (!taken.insert(v).second) continue;
-    Marker m;
-    m.kind = MarkerKind::Attachment;
+    MarkerRecord m;
+    m.kind = MarkerKind::attachment;
     m.bone = bone;
     m.bone_vertex = v;
     m.template_point = surface.vertex(v);
@@ -349,14 +349,14 @@ MarkingTools::MarkingTools(MarkerDocument* document, MarkerDisplay* display, Vie
       {MarkingTool::Navigate, "&Navigate", "Esc", 'N', QColor(200, 200, 200),
        "Navigate: clicks move the linked cursor, no marking (Esc)"},
       {MarkingTool::Landmark, "&Landmark pair", "L", 'L',
-       MarkerColors::of(MarkerKind::Landmark, MarkerEnd::Template),
+       MarkerColors::of(MarkerKind::landmark, MarkerEnd::Template),
        "Landmark pair: click the template (3D or its contour), then the same point in the scan "
        "(L)"},
       {MarkingTool::Icp, "&ICP marker", "I", 'I',
-       MarkerColors::of(MarkerKind::Icp, MarkerEnd::Scan),
+       MarkerColors::of(MarkerKind::icp, MarkerEnd::Scan),
        "ICP marker: click on the organ boundary in a slice view (I)"},
       {MarkingTool::Attachment, "&Attachment", "A", 'A',
-       MarkerColors::of(MarkerKind::Attachment, MarkerEnd::Scan),
+       MarkerColors::of(MarkerKind::attachment, MarkerEnd::Scan),
        "Attachment: paint the insertion region on a bone in the 3D view (A)"}};
   for (const ToolInfo& info : tools) {
     auto* action = new QAction(tool_icon(info.color, info.letter), info.text, group);
@@ -445,9 +445,9 @@ void MarkingTools::setBoneTargets(const QString& mesh_name, const Eigen::MatrixX
                                 " vertices, the bone " + mesh_name.toStdString() + " " +
                                 std::to_string(expected) + ": not the same vertex order");
   impl_->bone_targets[mesh_name] = vertices;
-  std::vector<Marker> changed;
+  std::vector<MarkerRecord> changed;
   for (int organ = 0; organ < impl_->document->organCount(); ++organ)
-    for (Marker m : impl_->document->markers(organ, MarkerKind::Attachment))
+    for (MarkerRecord m : impl_->document->markers(organ, MarkerKind::attachment))
       if (m.bone == mesh_name.toStdString() && m.bone_vertex >= 0) {
         m.position = vertices.row(m.bone_vertex).transpose();
         changed.push_back(m);

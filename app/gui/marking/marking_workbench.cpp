@@ -35,7 +35,8 @@ QString error_text(const std::exception& e) { return QString::fromStdString(e.wh
 
 int incomplete_landmarks(const MarkerDocument& document, int organ) {
   int count = 0;
-  for (const Marker& m : document.markers(organ, MarkerKind::Landmark)) count += !m.complete();
+  for (const MarkerRecord& m : document.markers(organ, MarkerKind::landmark))
+    count += !m.complete();
   return count;
 }
 
@@ -273,7 +274,7 @@ bool MarkingWorkbench::loadPatientBone(const QString& bone_name, const QString& 
 }
 
 void MarkingWorkbench::jumpTo(MarkerId id) {
-  const Marker* m = document_->marker(id);
+  const MarkerRecord* m = document_->marker(id);
   if (!m) return;
   const Eigen::Vector3d target = m->hasPosition() ? m->position : m->template_point;
   if (!target.allFinite()) return;
