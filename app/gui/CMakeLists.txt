@@ -15,6 +15,10 @@ add_library(pf_gui_app STATIC
   marking/marking_workbench.cpp
   marking/tool_cursors.cpp
   recent_files.cpp
+  session/marker_set_edit.cpp
+  session/project_session.cpp
+  session/simulated_mouse.cpp
+  session/test_script.cpp
 )
 set_target_properties(pf_gui_app PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #pragma once
-// The application's arguments: plasticfit [--demo] [VOLUME] [MESH...]
+// The application's arguments: plasticfit [--demo] [--restore] [--test-script FILE]
+// [PROJECT.plasticfit | VOLUME [MESH...]]
 #include <QString>
 #include <QStringList>
 
@@ -9,7 +10,10 @@ struct GuiArguments {
   bool demo = false;
   QString volume;  // empty: none
   QStringList meshes;
-  QString error;  // non-empty: a message for the user, the arguments are unusable
+  QString project;       // empty: none
+  bool restore = false;  // restore an unsaved session without asking
+  QString test_script;   // empty: none (see app/gui/session/test_script.h)
+  QString error;         // non-empty: a message for the user, the arguments are unusable
 };
 
 // `arguments` as QCoreApplication::arguments() gives them (program name first).

@@ -21,6 +21,7 @@ bool has_suffix(const QString& path, const QString& suffix) {
 
 FileKind file_kind(const QString& path) {
   if (QFileInfo(path).isDir()) return FileKind::Volume;
+  if (has_suffix(path, ".plasticfit")) return FileKind::Project;
   for (const QString& suffix : volume_suffixes())
     if (has_suffix(path, suffix)) return FileKind::Volume;
   for (const std::string& extension : mesh_file_extensions()) {

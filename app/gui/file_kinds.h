@@ -5,10 +5,10 @@
 
 namespace pf {
 
-enum class FileKind { Volume, Mesh, Unknown };
+enum class FileKind { Volume, Mesh, Project, Unknown };
 
 // Volumes: NIfTI (.nii, .nii.gz), DICOM files (.dcm, .ima) and folders (a DICOM series).
-// Meshes: every extension pf::read_mesh understands.
+// Meshes: every extension pf::read_mesh understands. Projects: .plasticfit.
 FileKind file_kind(const QString& path);
 
 // The file dialog filters for scans and meshes, e.g. "Meshes (*.obj *.stl ...)".

@@ -5,6 +5,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
+#include "app/gui/session/project_session.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
@@ -56,10 +57,12 @@ bool MainWindow::openVolume(const QString& path, const QString& series_uid) {
     reportError(QString("Could not open the scan.\n%1").arg(QString::fromStdString(error.what())));
     return false;
   }
+  scan_path_ = QFileInfo(path).absoluteFilePath();
+  scan_series_uid_ = series_uid;
   scene_->setVolume(volume);
   add_recent_file(path);
   updateRecentMenu();
-  setWindowTitle(QString("PlasticFit - %1").arg(QFileInfo(path).fileName()));
+  setWindowTitle(QString("PlasticFit - %1[*]").arg(QFileInfo(path).fileName()));
   statusBar()->showMessage(QString("Opened %1 (%2 x %3 x %4 voxels)")
                                .arg(path)
                                .arg(volume->size[0])
@@ -92,10 +95,13 @@ bool MainWindow::openPath(const QString& path) {
       return openVolume(path);
     case FileKind::Mesh:
       return openMesh(path);
+    case FileKind::Project:
+      return session_->openProject(path);
     case FileKind::Unknown:
       break;
   }
-  reportError(QString("%1: not a scan (.nii, .nii.gz, DICOM) or a mesh file").arg(path));
+  reportError(QString("%1: not a scan (.nii, .nii.gz, DICOM), a mesh or a project (.plasticfit)")
+                  .arg(path));
   return false;
 }
 

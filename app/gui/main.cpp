@@ -1,6 +1,8 @@
-// plasticfit [--demo] [VOLUME] [MESH...]: the PlasticFit application.
+// plasticfit [--demo] [--restore] [--test-script FILE] [PROJECT | VOLUME [MESH...]]: the app.
 #include "app/gui/command_line.h"
 #include "app/gui/main_window.h"
+#include "app/gui/session/project_session.h"
+#include "app/gui/session/test_script.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -25,9 +27,13 @@ int main(int argc, char** argv) {
       QMessageBox::critical(&window, "PlasticFit", arguments.error);
       return;
     }
+    const QString crashed = pf::ProjectSession::crashedJournal();
+    if (!crashed.isEmpty()) window.session()->offerRestore(crashed, !arguments.restore);
     if (arguments.demo) window.openDemo();
+    if (!arguments.project.isEmpty()) window.session()->openProject(arguments.project);
     if (!arguments.volume.isEmpty()) window.openVolume(arguments.volume);
     for (const QString& mesh : arguments.meshes) window.openMesh(mesh);
+    if (!arguments.test_script.isEmpty()) pf::run_test_script(window, arguments.test_script);
   });
   return QApplication::exec();
 }

@@ -2,6 +2,7 @@
 
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
+#include "app/gui/session/project_session.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
 #include "viewers/viewer_scene.h"
@@ -9,6 +10,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
@@ -40,7 +42,7 @@ const char* const mouse_and_keys_help =
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), scene_(new ViewerScene(this)), views_(new FourUpView(scene_, this)) {
-  setWindowTitle("PlasticFit");
+  setWindowTitle("PlasticFit[*]");
   setObjectName("main_window");
   setCentralWidget(views_);
   setAcceptDrops(true);
@@ -66,12 +68,33 @@ MainWindow::MainWindow(QWidget* parent)
   connect(marking_, &MarkingWorkbench::error, this, &MainWindow::reportError);
   connect(marking_, &MarkingWorkbench::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+  session_ = new ProjectSession(this, marking_);
+  session_->addActions(file_menu_, file_menu_->actions().front());
+  connect(session_, &ProjectSession::modifiedChanged, this, &QWidget::setWindowModified);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (session_->confirmClose())
+    event->accept();
+  else
+    event->ignore();
+}
+
+void MainWindow::statusBarMessage(const QString& text) {
+  appendMessage(text);
+  statusBar()->showMessage(text, 8000);
+}
+
+void MainWindow::noteRecentFile(const QString& path) {
+  add_recent_file(path);
+  updateRecentMenu();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu("&File");
+  file_menu_ = file;
   file->addAction("Open &scan...", this, &MainWindow::chooseVolume, QKeySequence::Open);
   file->addAction("Open &DICOM folder...", this, &MainWindow::chooseDicomFolder);
   file->addAction("Open &mesh...", this, &MainWindow::chooseMeshes, QKeySequence("Ctrl+M"));

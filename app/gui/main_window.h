@@ -15,6 +15,7 @@ namespace pf {
 
 class FourUpView;
 class MarkingWorkbench;
+class ProjectSession;
 class ViewerScene;
 
 class MainWindow : public QMainWindow {
@@ -28,20 +29,31 @@ class MainWindow : public QMainWindow {
   FourUpView* views() const { return views_; }
   // Markers: the document (undo stack, markers for a fit), tools, list dock and marker files.
   MarkingWorkbench* marking() const { return marking_; }
+  // The project file and the autosave journal.
+  ProjectSession* session() const { return session_; }
+  // The open scan (empty: none) as the project records it.
+  QString scanPath() const { return scan_path_; }
+  QString scanSeriesUid() const { return scan_series_uid_; }
 
   // Each returns false after telling the user why (a message box naming the file).
   bool openVolume(const QString& path, const QString& series_uid = {});
   bool openMesh(const QString& path);
-  bool openPath(const QString& path);  // a scan or a mesh, by its name
+  bool openPath(const QString& path);  // a scan, a mesh or a project, by its name
   bool openDemo();
 
   // Everything shown in the Messages panel (reader warnings and errors), oldest first.
   QStringList messages() const { return messages_; }
   QString positionText() const;
 
+  // A message box naming the problem (window-modal, non-blocking) and a line in Messages.
+  void reportError(const QString& text);
+  void statusBarMessage(const QString& text);
+  void noteRecentFile(const QString& path);
+
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createMenus();
@@ -50,13 +62,15 @@ class MainWindow : public QMainWindow {
   void chooseMeshes();
   void updateRecentMenu();
   void showHovered(const Eigen::Vector3d& lps);
-  void reportError(const QString& text);
   void reportWarnings(const QString& path, const QStringList& warnings);
   void appendMessage(const QString& text);
 
   ViewerScene* scene_;
   FourUpView* views_;
   MarkingWorkbench* marking_ = nullptr;
+  ProjectSession* session_ = nullptr;
+  QMenu* file_menu_ = nullptr;
+  QString scan_path_, scan_series_uid_;
   QMenu* recent_menu_ = nullptr;
   QLabel* position_label_ = nullptr;
   QDockWidget* messages_dock_ = nullptr;

@@ -9,11 +9,13 @@
 #include "app/gui/marking/marker_table_model.h"
 #include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
+#include "app/gui/session/project_session.h"
+#include "app/gui/session/simulated_mouse.h"
+#include "io/project/journal.h"
 #include "io/fit_case/fit_case.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/gui/gui_test_scene.h"
-#include "tests/gui_marking/mouse_script.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
 #include "viewers/surface_picker.h"
@@ -24,6 +26,9 @@
 #include <QDir>
 #include <QFile>
 #include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QTimer>
 #include <QSortFilterProxyModel>
 #include <QSurfaceFormat>
 #include <QTableView>
@@ -36,9 +41,6 @@
 #include <set>
 
 using namespace pf;
-using test::left_click;
-using test::left_drag;
-using test::straight_path;
 
 namespace {
 
@@ -80,7 +82,11 @@ class GuiMarkingTest : public QObject {
     step_ = 0;
     window_ = openDemoWindow();
   }
-  void cleanup() { window_.reset(); }
+  void cleanup() {
+    // The tests' windows end without the "unsaved changes" question.
+    if (window_) window_->session()->endSession();
+    window_.reset();
+  }
 
   void scripted_marking_session() {
     step_ = 0;
@@ -414,6 +420,107 @@ class GuiMarkingTest : public QObject {
     shot("worst_error");
   }
 
+  void project_saves_and_reopens_with_its_markers() {
+    tools()->setTool(MarkingTool::Icp);
+    SliceView* sagittal = slice(SliceOrientation::Sagittal);
+    QWidget* area = sagittal->renderArea();
+    const QPoint centre(area->width() / 2, area->height() / 2);
+    for (const QPoint& offset : {QPoint(-30, 10), QPoint(20, -25)})
+      left_click(area, centre + offset);
+    QVERIFY(window_->session()->isModified());
+    const QString path = fresh_dir("project") + "/brain.plasticfit";
+    QVERIFY(window_->session()->saveProject(path));
+    QVERIFY(!window_->session()->isModified());
+    QCOMPARE(window_->session()->journalPath(),
+             QString::fromStdString(journal_path_for(path.toStdString())));
+    const MarkerSet saved = document()->markerSet(tools()->activeOrgan());
+    // Another edit after saving is only in the journal, not in the project.
+    left_click(area, centre + QPoint(35, 30));
+    QVERIFY(window_->session()->isModified());
+    QVERIFY(journal_has_unsaved_edits(journal_path_for(path.toStdString())));
+    shot("saved_then_one_more");
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    show(*window_);
+    QTimer::singleShot(0, this, [] { answer(QMessageBox::No); });  // "restore the journal?"
+    QVERIFY(window_->session()->openProject(path));
+    QTest::qWait(100);
+    shot("project_reopened");
+    QCOMPARE(window_->scanPath(), QFileInfo(demo_.scan).absoluteFilePath());
+    QCOMPARE(window_->scene()->meshCount(), 1);
+    QCOMPARE(document()->organName(tools()->activeOrgan()), QString("brain_template.obj"));
+    expectSameMarkers(document()->markerSet(tools()->activeOrgan()), saved);
+    QVERIFY(!window_->session()->isModified());
+  }
+
+  void closing_with_unsaved_changes_asks_first() {
+    tools()->setTool(MarkingTool::Icp);
+    SliceView* axial = slice(SliceOrientation::Axial);
+    left_click(axial->renderArea(),
+               QPoint(axial->renderArea()->width() / 2, axial->renderArea()->height() / 2));
+    const QString journal = window_->session()->journalPath();
+    QVERIFY(journal_has_unsaved_edits(journal.toStdString()));
+    QTimer::singleShot(0, this, [] { answer(QMessageBox::Cancel); });
+    QVERIFY(!window_->close());
+    QVERIFY(window_->isVisible());
+    QCOMPARE(document()->markers(tools()->activeOrgan(), MarkerKind::icp).size(), std::size_t(1));
+    QTimer::singleShot(0, this, [] { answer(QMessageBox::Discard); });
+    QVERIFY(window_->close());
+    // Discarded on purpose: nothing is offered at the next start.
+    QVERIFY(!QFile::exists(journal));
+  }
+
+  void killed_while_marking_restores_at_the_next_start() {
+    const QString folder = fresh_dir("crash");
+    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
+    const Eigen::Vector3d top = extremeVertex(Eigen::Vector3d(0, 0, 1));
+    const Eigen::Vector3d front = extremeVertex(Eigen::Vector3d(0, -1, 0));
+    const auto lps = [](const Eigen::Vector3d& p) {
+      return QString("%1 %2 %3")
+          .arg(p.x(), 0, 'g', 17)
+          .arg(p.y(), 0, 'g', 17)
+          .arg(p.z(), 0, 'g', 17);
+    };
+    writeScript(folder + "/mark.txt",
+                {"open-demo", "tool icp", "click axial " + lps(left), "click coronal " + lps(top),
+                 "click sagittal " + lps(front), "tool landmark",
+                 "click axial " + lps(left),                             // the template's contour
+                 "click axial " + lps(left + Eigen::Vector3d(9, 7, 0)),  // the scan
+                 "save-markers " + folder + "/before_kill.mrk.json",
+                 "screenshot " + output_dir + "/killed_while_marking_01_before_kill.png",
+                 "touch " + folder + "/ready"});
+    writeScript(folder + "/check.txt",
+                {"save-markers " + folder + "/restored.mrk.json",
+                 "screenshot " + output_dir + "/killed_while_marking_02_restored.png", "quit"});
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert("XDG_CONFIG_HOME", folder + "/config");
+    environment.insert("XDG_DATA_HOME", folder + "/data");
+
+    QProcess marking;
+    marking.setProcessEnvironment(environment);
+    marking.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    marking.start(PLASTICFIT_APP, {"--test-script", folder + "/mark.txt"});
+    QVERIFY(marking.waitForStarted());
+    QTRY_VERIFY_WITH_TIMEOUT(
+        QFile::exists(folder + "/ready") || marking.state() == QProcess::NotRunning, 120000);
+    QVERIFY2(marking.state() == QProcess::Running, "the app ended before it was killed");
+    marking.kill();  // SIGKILL: no chance to save or clean up
+    QVERIFY(marking.waitForFinished());
+    QCOMPARE(marking.exitStatus(), QProcess::CrashExit);
+
+    QProcess restarted;
+    restarted.setProcessEnvironment(environment);
+    restarted.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    restarted.start(PLASTICFIT_APP, {"--restore", "--test-script", folder + "/check.txt"});
+    QVERIFY(restarted.waitForFinished(120000));
+    QCOMPARE(restarted.exitCode(), 0);
+    const MarkerSet before = read_markups_json((folder + "/before_kill.mrk.json").toStdString());
+    const MarkerSet restored = read_markups_json((folder + "/restored.mrk.json").toStdString());
+    QCOMPARE(before.icp.size(), std::size_t(3));
+    QCOMPARE(before.landmarks.size(), std::size_t(1));
+    expectSameMarkers(restored, before);
+  }
+
   void broken_marker_file_shows_a_message_naming_it() {
     const QString path = fresh_dir("broken") + "/icp.csv";
     QFile file(path);
@@ -428,6 +535,19 @@ class GuiMarkingTest : public QObject {
   }
 
  private:
+  // Presses `button` of the message box the app shows (it runs modally).
+  static void answer(QMessageBox::StandardButton button) {
+    QTRY_VERIFY(qobject_cast<QMessageBox*>(QApplication::activeModalWidget()) != nullptr);
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    box->button(button)->click();
+  }
+
+  static void writeScript(const QString& path, const QStringList& lines) {
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+    file.write((lines.join('\n') + '\n').toUtf8());
+  }
+
   std::unique_ptr<MainWindow> openDemoWindow() {
     auto window = std::make_unique<MainWindow>();
     show(*window);

@@ -144,9 +144,7 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     if (!path.isEmpty()) openBoneMesh(path);
   });
   markers->addAction("Load &patient bone (same vertex order)...", this, [this] {
-    QStringList bones;
-    for (int m = 0; m < scene_->meshCount(); ++m)
-      if (tools_->isBone(scene_->meshName(m))) bones << scene_->meshName(m);
+    const QStringList bones = boneNames();
     if (bones.isEmpty()) {
       emit error("Open a bone mesh first (Markers > Open bone mesh).");
       return;
@@ -164,6 +162,21 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
 
 void MarkingWorkbench::noteMeshFile(const QString& path) {
   mesh_files_[QFileInfo(path).fileName()] = QFileInfo(path).absoluteFilePath();
+}
+
+QString MarkingWorkbench::meshFile(const QString& mesh_name) const {
+  return mesh_files_.value(mesh_name);
+}
+
+QStringList MarkingWorkbench::boneNames() const {
+  QStringList names;
+  for (int m = 0; m < scene_->meshCount(); ++m)
+    if (tools_->isBone(scene_->meshName(m))) names << scene_->meshName(m);
+  return names;
+}
+
+QString MarkingWorkbench::patientBoneFile(const QString& bone_name) const {
+  return patient_bones_.value(bone_name);
 }
 
 QString MarkingWorkbench::organTemplateFile(int organ) const {
@@ -258,7 +271,9 @@ bool MarkingWorkbench::openFitCase(const QString& path) {
 
 bool MarkingWorkbench::openBoneMesh(const QString& path) {
   tools_->addBone(QFileInfo(path).fileName());
-  return open_mesh_(path);
+  if (!open_mesh_(path)) return false;
+  emit bonesChanged();
+  return true;
 }
 
 bool MarkingWorkbench::loadPatientBone(const QString& bone_name, const QString& path) {
@@ -269,6 +284,8 @@ bool MarkingWorkbench::loadPatientBone(const QString& bone_name, const QString& 
     emit error(QString("Could not use the patient bone.\n%1: %2").arg(path, error_text(e)));
     return false;
   }
+  patient_bones_[bone_name] = QFileInfo(path).absoluteFilePath();
+  emit bonesChanged();
   emit message(QString("Attachment targets of %1 from %2").arg(bone_name, path));
   return true;
 }

@@ -7,6 +7,7 @@
 #include <QHash>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 
@@ -37,8 +38,12 @@ class MarkingWorkbench : public QObject {
   MarkerDisplay* display() const { return display_; }
   QToolBar* toolBar() const { return toolbar_; }
 
-  // The window tells which file a mesh came from (to put the template into an exported case).
+  // The window tells which file a mesh came from (to put the template into an exported case,
+  // and the meshes into a project).
   void noteMeshFile(const QString& path);
+  QString meshFile(const QString& mesh_name) const;  // absolute; empty: not from a file
+  QStringList boneNames() const;                     // the open bones, in scene order
+  QString patientBoneFile(const QString& bone_name) const;
 
   // Files; each returns false after error() with a message naming the file.
   bool importMarkers(const QString& path);  // into the active organ, one undoable edit
@@ -58,6 +63,7 @@ class MarkingWorkbench : public QObject {
  signals:
   void error(const QString& text);
   void message(const QString& text);
+  void bonesChanged();
 
  private:
   void createMenus(QMainWindow* window);
@@ -73,7 +79,8 @@ class MarkingWorkbench : public QObject {
   MarkingTools* tools_;
   MarkerListDock* dock_;
   QToolBar* toolbar_ = nullptr;
-  QHash<QString, QString> mesh_files_;  // mesh name -> file
+  QHash<QString, QString> mesh_files_;     // mesh name -> file
+  QHash<QString, QString> patient_bones_;  // bone name -> the patient's bone file
 };
 
 }  // namespace pf

@@ -1,13 +1,14 @@
 #pragma once
 // Simulated mouse input on a render widget, as a person's hand gives it: the buttons held
-// during moves are set (QTest's own mouseMove does not), so the views see real drags.
+// during moves are set (QTest's own mouseMove does not), so the views see real drags. Used by
+// --test-script and the GUI tests.
 #include <QEvent>
 #include <QPoint>
 #include <QWidget>
 
 #include <vector>
 
-namespace pf::test {
+namespace pf {
 
 void send_mouse(QWidget* area, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
                 Qt::MouseButtons buttons);
@@ -18,4 +19,4 @@ void left_drag(QWidget* area, const std::vector<QPoint>& path);
 // `path` from `from` to `to` in `steps` equal moves.
 std::vector<QPoint> straight_path(const QPoint& from, const QPoint& to, int steps);
 
-}  // namespace pf::test
+}  // namespace pf

@@ -1,11 +1,11 @@
-#include "tests/gui_marking/mouse_script.h"
+#include "app/gui/session/simulated_mouse.h"
 
 #include <QApplication>
 #include <QMouseEvent>
 
 #include <cmath>
 
-namespace pf::test {
+namespace pf {
 
 void send_mouse(QWidget* area, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
                 Qt::MouseButtons buttons) {
@@ -32,4 +32,4 @@ std::vector<QPoint> straight_path(const QPoint& from, const QPoint& to, int step
   return path;
 }
 
-}  // namespace pf::test
+}  // namespace pf

@@ -1,0 +1,389 @@
+#include "app/gui/session/project_session.h"
+
+#include "app/gui/main_window.h"
+#include "app/gui/marking/marking_tools.h"
+#include "app/gui/marking/marking_workbench.h"
+#include "app/gui/recent_files.h"
+#include "app/gui/session/marker_set_edit.h"
+#include "io/project/journal.h"
+#include "viewers/viewer_scene.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QUndoStack>
+
+#include <exception>
+
+namespace pf {
+namespace {
+
+QString journals_folder() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/journals";
+}
+
+MarkerDocument::Organ document_organ(const Organ& organ) {
+  MarkerDocument::Organ result;
+  result.name = organ.name;
+  const auto pairs = [](const std::vector<MarkerPair>& pairs, MarkerKind kind) {
+    std::vector<MarkerRecord> records;
+    for (const MarkerPair& pair : pairs) {
+      MarkerRecord m;
+      m.kind = kind;
+      m.label = pair.label;
+      m.template_point = pair.template_point;
+      m.position = pair.target;
+      m.locked = pair.locked;
+      records.push_back(m);
+    }
+    return records;
+  };
+  result.markers[static_cast<int>(MarkerKind::landmark)] =
+      pairs(organ.markers.landmarks, MarkerKind::landmark);
+  result.markers[static_cast<int>(MarkerKind::attachment)] =
+      pairs(organ.markers.attachments, MarkerKind::attachment);
+  for (const MarkerPoint& point : organ.markers.icp) {
+    MarkerRecord m;
+    m.kind = MarkerKind::icp;
+    m.label = point.label;
+    m.position = point.position;
+    m.locked = point.locked;
+    result.markers[static_cast<int>(MarkerKind::icp)].push_back(m);
+  }
+  return result;
+}
+
+}  // namespace
+
+ProjectSession::ProjectSession(MainWindow* window, MarkingWorkbench* marking)
+    : QObject(window), window_(window), marking_(marking) {
+  MarkerDocument* document = marking->document();
+  connect(document, &MarkerDocument::markersChanged, this, [this](int organ) {
+    if (!loading_) journalMarkers(organ);
+  });
+  connect(document, &MarkerDocument::organsChanged, this, &ProjectSession::setStructureChanged);
+  connect(window->scene(), &ViewerScene::volumeChanged, this, &ProjectSession::setStructureChanged);
+  connect(window->scene(), &ViewerScene::meshesChanged, this, &ProjectSession::setStructureChanged);
+  connect(marking, &MarkingWorkbench::bonesChanged, this, &ProjectSession::setStructureChanged);
+  connect(document->undoStack(), &QUndoStack::cleanChanged, this,
+          [this] { emit modifiedChanged(isModified()); });
+}
+
+ProjectSession::~ProjectSession() = default;
+
+void ProjectSession::addActions(QMenu* file, QAction* before) {
+  auto* open = new QAction("Open &project...", file);
+  open->setShortcut(QKeySequence("Ctrl+Shift+O"));
+  connect(open, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(window_, "Open project", {},
+                                                      "PlasticFit projects (*.plasticfit)");
+    if (!path.isEmpty()) openProject(path);
+  });
+  auto* save_action = new QAction("&Save project", file);
+  save_action->setShortcut(QKeySequence::Save);
+  connect(save_action, &QAction::triggered, this, &ProjectSession::save);
+  auto* save_as = new QAction("Save project &as...", file);
+  save_as->setShortcut(QKeySequence::SaveAs);
+  connect(save_as, &QAction::triggered, this, &ProjectSession::saveAs);
+  file->insertActions(before, {open, save_action, save_as});
+  file->insertSeparator(before);
+}
+
+QString ProjectSession::journalPath() const {
+  return journal_ ? QString::fromStdString(journal_->path()) : QString();
+}
+
+bool ProjectSession::isModified() const {
+  return structure_changed_ || !marking_->document()->undoStack()->isClean();
+}
+
+Project ProjectSession::currentProject() const {
+  Project project;
+  project.scan = {window_->scanPath().toStdString(), window_->scanSeriesUid().toStdString()};
+  const MarkerDocument* document = marking_->document();
+  ViewerScene* scene = window_->scene();
+  for (int o = 0; o < document->organCount(); ++o) {
+    const std::string name = document->organName(o).toStdString();
+    Organ organ;
+    for (const Organ& saved : saved_.organs)
+      if (saved.name == name) organ = saved;
+    organ.name = name;
+    organ.template_path = marking_->meshFile(document->organName(o)).toStdString();
+    organ.markers = document->markerSet(o);
+    for (int m = 0; m < scene->meshCount(); ++m)
+      if (scene->meshName(m) == document->organName(o)) {
+        const QColor color = scene->meshColor(m);
+        organ.color = {static_cast<std::uint8_t>(color.red()),
+                       static_cast<std::uint8_t>(color.green()),
+                       static_cast<std::uint8_t>(color.blue())};
+      }
+    project.organs.push_back(organ);
+  }
+  for (const QString& name : marking_->boneNames()) {
+    Bone bone;
+    for (const Bone& saved : saved_.bones)
+      if (saved.name == name.toStdString()) bone = saved;
+    bone.name = name.toStdString();
+    bone.mesh = marking_->meshFile(name).toStdString();
+    bone.patient_mesh = marking_->patientBoneFile(name).toStdString();
+    project.bones.push_back(bone);
+  }
+  return project;
+}
+
+void ProjectSession::startJournal(bool resume, const std::string& path) {
+  journal_needs_project_ = !resume && project_path_.empty();
+  try {
+    journal_ = std::make_unique<ProjectJournal>(
+        resume ? ProjectJournal::resume(path) : ProjectJournal::start(path, project_path_));
+  } catch (const std::exception& e) {
+    journal_.reset();
+    if (!journal_warned_)
+      window_->reportError(QString("Autosave is off: %1").arg(QString::fromStdString(e.what())));
+    journal_warned_ = true;
+  }
+}
+
+void ProjectSession::journal(const ProjectEdit& edit) {
+  if (!journal_) {
+    const std::string path =
+        project_path_.empty() ? (journals_folder() + QString("/unsaved-%1-%2.journal")
+                                                         .arg(QCoreApplication::applicationPid())
+                                                         .arg(QDateTime::currentMSecsSinceEpoch()))
+                                    .toStdString()
+                              : journal_path_for(project_path_);
+    QDir().mkpath(QFileInfo(QString::fromStdString(path)).path());
+    startJournal(false, path);
+    if (!journal_) return;
+  }
+  try {
+    // A new journal of a project never saved replays onto an empty project: it starts with
+    // the whole project, which already holds this edit.
+    if (journal_needs_project_) {
+      journal_->append(SetProject{currentProject()});
+      journal_needs_project_ = false;
+      return;
+    }
+    journal_->append(edit);
+  } catch (const std::exception& e) {
+    if (!journal_warned_)
+      window_->reportError(
+          QString("The autosave journal cannot be written (your work is kept in memory; save "
+                  "the project):\n%1")
+              .arg(QString::fromStdString(e.what())));
+    journal_warned_ = true;
+  }
+}
+
+void ProjectSession::journalMarkers(int organ) {
+  const std::string name = marking_->document()->organName(organ).toStdString();
+  const MarkerSet after = marking_->document()->markerSet(organ);
+  if (journaled_.count(name) == 0) {
+    journalProject();
+    return;
+  }
+  if (const auto edit = marker_set_edit(name, journaled_[name], after)) journal(*edit);
+  journaled_[name] = after;
+}
+
+void ProjectSession::journalProject() {
+  journal(SetProject{currentProject()});
+  rememberJournaled();
+}
+
+void ProjectSession::rememberJournaled() {
+  journaled_.clear();
+  const MarkerDocument* document = marking_->document();
+  for (int o = 0; o < document->organCount(); ++o)
+    journaled_[document->organName(o).toStdString()] = document->markerSet(o);
+}
+
+void ProjectSession::setStructureChanged() {
+  if (loading_) return;
+  structure_changed_ = true;
+  journalProject();
+  emit modifiedChanged(true);
+}
+
+void ProjectSession::applyProject(const Project& project) {
+  loading_ = true;
+  window_->scene()->removeAllMeshes();
+  marking_->document()->restore({});
+  if (!project.scan.path.empty())
+    window_->openVolume(QString::fromStdString(project.scan.path),
+                        QString::fromStdString(project.scan.series_uid));
+  for (const Organ& organ : project.organs)
+    if (QFileInfo::exists(QString::fromStdString(organ.template_path)))
+      window_->openMesh(QString::fromStdString(organ.template_path));
+  for (const Bone& bone : project.bones) {
+    marking_->openBoneMesh(QString::fromStdString(bone.mesh));
+    if (!bone.patient_mesh.empty())
+      marking_->loadPatientBone(QString::fromStdString(bone.name),
+                                QString::fromStdString(bone.patient_mesh));
+  }
+  std::vector<MarkerDocument::Organ> organs;
+  for (const Organ& organ : project.organs) organs.push_back(document_organ(organ));
+  marking_->document()->restore(std::move(organs));
+  loading_ = false;
+}
+
+bool ProjectSession::saveProject(const QString& path) {
+  Project project = currentProject();
+  try {
+    save_project(path.toStdString(), project);
+  } catch (const std::exception& e) {
+    window_->reportError(
+        QString("Could not save the project.\n%1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  project_path_ = QFileInfo(path).absoluteFilePath().toStdString();
+  saved_ = project;
+  if (journal_)
+    journal_->restart(project_path_);
+  else
+    startJournal(false, journal_path_for(project_path_));
+  structure_changed_ = false;
+  marking_->document()->undoStack()->setClean();
+  rememberJournaled();
+  window_->noteRecentFile(path);
+  emit modifiedChanged(false);
+  return true;
+}
+
+bool ProjectSession::save() {
+  return project_path_.empty() ? saveAs() : saveProject(projectPath());
+}
+
+bool ProjectSession::saveAs() {
+  QString path = QFileDialog::getSaveFileName(window_, "Save project", projectPath(),
+                                              "PlasticFit projects (*.plasticfit)");
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(kProjectExtension)) path += kProjectExtension;
+  return saveProject(path);
+}
+
+bool ProjectSession::openProject(const QString& path) {
+  if (isModified()) {
+    const auto answer = QMessageBox::question(
+        window_, "PlasticFit", "Save the changes to the current project first?",
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return false;
+  }
+  const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
+  if (journal_has_unsaved_edits(journal_path_for(file))) {
+    const auto answer = QMessageBox::question(
+        window_, "PlasticFit",
+        QString("%1 has changes that were never saved (the app did not close properly). "
+                "Restore them?")
+            .arg(path));
+    if (answer == QMessageBox::Yes)
+      return restoreJournal(QString::fromStdString(journal_path_for(file)));
+  }
+  Project project;
+  try {
+    std::vector<std::string> warnings;
+    project = read_project(file, warnings);
+    for (const std::string& warning : warnings)
+      window_->statusBarMessage(path + ": " + QString::fromStdString(warning));
+  } catch (const std::exception& e) {
+    window_->reportError(
+        QString("Could not open the project.\n%1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  if (journal_ && project_path_.empty()) QFile::remove(journalPath());
+  journal_.reset();
+  project_path_ = file;
+  saved_ = project;
+  applyProject(project);
+  startJournal(false, journal_path_for(file));
+  structure_changed_ = false;
+  rememberJournaled();
+  window_->noteRecentFile(path);
+  emit modifiedChanged(false);
+  return true;
+}
+
+QString ProjectSession::crashedJournal() {
+  QStringList candidates;
+  const QDir folder(journals_folder());
+  for (const QFileInfo& info : folder.entryInfoList({"unsaved-*.journal"}, QDir::Files, QDir::Time))
+    candidates << info.absoluteFilePath();
+  for (const QString& recent : recent_files())
+    if (recent.endsWith(kProjectExtension))
+      candidates << QString::fromStdString(journal_path_for(recent.toStdString()));
+  for (const QString& journal : candidates)
+    if (journal_has_unsaved_edits(journal.toStdString())) return journal;
+  return {};
+}
+
+void ProjectSession::offerRestore(const QString& journal, bool ask) {
+  if (ask) {
+    const auto answer = QMessageBox::question(
+        window_, "PlasticFit",
+        "PlasticFit did not close properly last time. Restore the unsaved changes?\n(" + journal +
+            ")");
+    if (answer != QMessageBox::Yes) {
+      // Kept aside, not deleted: the clicks are still there if the answer was a slip.
+      QFile::remove(journal + ".declined");
+      QFile::rename(journal, journal + ".declined");
+      return;
+    }
+  }
+  restoreJournal(journal);
+}
+
+bool ProjectSession::restoreJournal(const QString& journal_file) {
+  RestoredProject restored;
+  try {
+    restored = restore_from_journal(journal_file.toStdString());
+  } catch (const std::exception& e) {
+    window_->reportError(
+        QString("Could not restore the session.\n%1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  for (const std::string& warning : restored.warnings)
+    window_->statusBarMessage(journal_file + ": " + QString::fromStdString(warning));
+  journal_.reset();
+  project_path_ = restored.project_path;
+  saved_ = restored.project;
+  applyProject(restored.project);
+  startJournal(true, journal_file.toStdString());
+  structure_changed_ = true;
+  rememberJournaled();
+  window_->statusBarMessage(
+      QString("Restored %1 unsaved edit(s) from %2").arg(restored.edits).arg(journal_file));
+  emit modifiedChanged(true);
+  return true;
+}
+
+bool ProjectSession::confirmClose() {
+  if (isModified()) {
+    const auto answer = QMessageBox::question(
+        window_, "PlasticFit", "The project has unsaved changes. Save them before closing?",
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return false;
+  }
+  endSession();
+  return true;
+}
+
+void ProjectSession::endSession() {
+  if (journal_) {
+    if (project_path_.empty()) {
+      const QString path = journalPath();
+      journal_.reset();
+      QFile::remove(path);
+    } else {
+      journal_->restart(project_path_);
+    }
+  }
+}
+
+}  // namespace pf

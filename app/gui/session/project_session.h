@@ -1,0 +1,89 @@
+#pragma once
+// Nothing is lost: the project file (save, save as, open; through the Qt-free io/project) and
+// the autosave journal of every edit made since the last save (io/project/journal.h), which the
+// next start offers to restore after a crash. Closing with unsaved changes asks first.
+//
+// Marker edits are journaled as they happen (one line, fsync'd, per edit: at most the edit
+// being written is lost); opening a scan, a template or a bone records the whole project.
+// A project never saved keeps its journal in the app's data folder (journals/unsaved-*.journal),
+// a saved one beside its file ("<project>.journal").
+#include "io/project/project_edit.h"
+
+#include <QObject>
+#include <QString>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+class QAction;
+class QMenu;
+
+namespace pf {
+
+class MainWindow;
+class MarkingWorkbench;
+class ProjectJournal;
+
+class ProjectSession : public QObject {
+  Q_OBJECT
+
+ public:
+  ProjectSession(MainWindow* window, MarkingWorkbench* marking);
+  ~ProjectSession() override;
+
+  // Save project, Save project as, Open project, inserted into `file` before `before`.
+  void addActions(QMenu* file, QAction* before);
+
+  QString projectPath() const { return QString::fromStdString(project_path_); }
+  QString journalPath() const;
+  bool isModified() const;
+
+  // The project as the app holds it now (scan, organs with their markers, bones).
+  Project currentProject() const;
+
+  // Each returns false after telling the user why (a message naming the file).
+  bool saveProject(const QString& path);
+  bool save();  // asks for a file when the project was never saved
+  bool saveAs();
+  bool openProject(const QString& path);
+
+  // At start-up: the newest unsaved journal with edits (a session that did not end cleanly),
+  // or empty.
+  static QString crashedJournal();
+  // Offers to restore `journal` (or restores it at once with `ask` false).
+  void offerRestore(const QString& journal, bool ask);
+  bool restoreJournal(const QString& journal);
+
+  // Closing: asks Save / Discard / Cancel when there are unsaved changes; true: may close, and
+  // the journal is then emptied (nothing is left to restore).
+  bool confirmClose();
+  // The session ends as the user wanted (saved or discarded): the journal is emptied.
+  void endSession();
+
+ signals:
+  void modifiedChanged(bool modified);
+
+ private:
+  void applyProject(const Project& project);
+  void journal(const ProjectEdit& edit);
+  void journalMarkers(int organ);
+  void journalProject();
+  void startJournal(bool resume, const std::string& path);
+  void setStructureChanged();
+  void rememberJournaled();
+
+  MainWindow* window_;
+  MarkingWorkbench* marking_;
+  std::string project_path_;  // empty: never saved
+  Project saved_;             // as last saved or opened (settings, results, marker file names)
+  std::unique_ptr<ProjectJournal> journal_;
+  std::map<std::string, MarkerSet> journaled_;  // per organ, what the journal holds
+  bool loading_ = false;
+  bool structure_changed_ = false;
+  bool journal_warned_ = false;
+  bool journal_needs_project_ = false;  // a new journal of a never-saved project: empty base
+};
+
+}  // namespace pf
