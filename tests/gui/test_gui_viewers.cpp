@@ -286,6 +286,7 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   // Keep the recent-files list of the tests out of the user's settings.
   qputenv("XDG_CONFIG_HOME", PLASTICFIT_TEST_OUTPUT "/gui/config");
+  qputenv("XDG_DATA_HOME", PLASTICFIT_TEST_OUTPUT "/gui/data");  // autosave journals
   QApplication application(argc, argv);
   QApplication::setOrganizationName("PlasticFit-tests");
   GuiViewerTest test;

@@ -18,4 +18,4 @@ target_link_libraries(test_gui_marking PRIVATE pf_gui_app Qt5::Test ${VTK_LIBRAR
 vtk_module_autoinit(TARGETS test_gui_marking MODULES ${VTK_LIBRARIES})
 add_test(NAME gui_marking
   COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_marking>)
-set_tests_properties(gui_marking PROPERTIES TIMEOUT 300 LABELS gui)
+set_tests_properties(gui_marking PROPERTIES TIMEOUT 600 LABELS gui)

@@ -668,6 +668,7 @@ class GuiMarkingTest : public QObject {
 int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   qputenv("XDG_CONFIG_HOME", PLASTICFIT_TEST_OUTPUT "/gui_marking/config");
+  qputenv("XDG_DATA_HOME", PLASTICFIT_TEST_OUTPUT "/gui_marking/data");  // autosave journals
   QApplication application(argc, argv);
   QApplication::setOrganizationName("PlasticFit-tests");
   GuiMarkingTest test;
