@@ -251,7 +251,8 @@ class GuiMarkingTest : public QObject {
     const int organ = tools()->activeOrgan();
     const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
     const QString folder = fresh_dir("bone");
-    const Mesh bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 0), 10.0);
+    // Above the axial plane and left of the sagittal one: in full view of the 3D camera.
+    const Mesh bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 25), 10.0);
     Mesh patient = bone;
     patient.vertices.col(2).array() += 5.0;
     write_mesh((folder + "/femur.ply").toStdString(), bone);

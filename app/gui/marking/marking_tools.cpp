@@ -174,9 +174,13 @@ bool MarkingTools::Impl::pressed(QWidget* area, SliceView* slice, QMouseEvent* m
     paint(surface->point);
     return true;
   }
-  if (tool == MarkingTool::Landmark && !on_bone && !document->pendingLandmark(organ)) {
-    press.gesture = Gesture::Click;
-    press.lps = surface->point;
+  if (tool == MarkingTool::Landmark && !on_bone) {
+    if (document->pendingLandmark(organ)) {
+      emit self->message("Landmark: now click the same point in the scan, in a slice view.");
+    } else {
+      press.gesture = Gesture::Click;
+      press.lps = surface->point;
+    }
   }
   return false;  // VTK sees the press: a drag from here rotates
 }
