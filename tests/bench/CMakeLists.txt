@@ -5,3 +5,6 @@ add_executable(bench_equilibrium bench_equilibrium.cpp)
 target_link_libraries(bench_equilibrium PRIVATE pf_core pf_warnings)
 add_executable(bench_fit bench_fit.cpp)
 target_link_libraries(bench_fit PRIVATE pf_core pf_warnings)
+add_executable(bench_unattached bench_unattached.cpp ../unattached/kidney_case.cpp
+  ../gauss_newton/fit_test_cases.cpp)
+target_link_libraries(bench_unattached PRIVATE pf_core pf_warnings)
