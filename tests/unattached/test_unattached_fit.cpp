@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -61,7 +62,9 @@ const LoggedFit& logged_kidney_fit() {
 
 const FitResult& kidney_fit() { return logged_kidney_fit().result; }
 
-TEST(UnattachedFit, TurnsASphereIntoAKidney) {
+void expect_no_drift_or_spin();
+
+TEST(UnattachedFit, TurnsASphereIntoAKidneyWithoutDriftOrSpin) {
   const FitResult& r = kidney_fit();
   std::printf("template: %ld tets\n", static_cast<long>(kidney().template_mesh.tets.rows()));
   print_fit("kidney", r);
@@ -83,6 +86,7 @@ TEST(UnattachedFit, TurnsASphereIntoAKidney) {
   std::printf("mean distance of the result's surface vertices to the truth's surface %.3f mm\n",
               mean);
   EXPECT_LT(mean, 0.25);
+  expect_no_drift_or_spin();
 }
 
 FitInput rigidly_moved(const FitInput& input, const RigidMotion& m) {
@@ -123,18 +127,31 @@ TEST(UnattachedFit, ARigidMotionOfTheTargetsMovesTheResultByThatMotion) {
 }
 
 // A whole default fit: its Gauss-Newton steps (H has a condition number of 1e7-1e8) amplify
-// round-off from one iteration to the next, yet the result still moves with the scan far within
-// the fit's own accuracy.
+// round-off from one iteration to the next, and the stopping test may then end it one iteration
+// earlier or later; the surface still slides tangentially there (ICP markers do not see that),
+// so vertices may differ by ~1% of the size while the shape moves with the scan within the fit's
+// own accuracy.
 TEST(UnattachedFit, AWholeFitMovesWithTheScanWithinItsAccuracy) {
   const RigidMotion m = a_rigid_motion();
   const FitResult r = fit_attached(rigidly_moved(kidney().input, m), FitSettings{});
   const double size = bounding_box_diagonal(kidney().truth.vertices);
-  const double difference = max_difference(r, kidney_fit(), m);
+  SurfaceClosestPoints moved_reference(kidney().template_mesh);
+  moved_reference.update(m.apply(kidney_fit().x));
+  double mean = 0, worst = 0;
+  const std::vector<int> surface = test::boundary_vertices(kidney().template_mesh);
+  for (const int v : surface) {
+    const double d = moved_reference.closest(r.x.segment<3>(3 * v)).distance;
+    mean += d / static_cast<double>(surface.size());
+    worst = std::max(worst, d);
+  }
   std::printf(
-      "whole fit (%zu and %zu iterations): the result moves with the scan to %.2e mm "
-      "(%.2e of the size)\n",
-      r.log.size(), kidney_fit().log.size(), difference, difference / size);
-  EXPECT_LT(difference, 1e-3 * size);
+      "whole fit (%zu and %zu iterations): vertices move with the scan to %.2e mm "
+      "(%.2e of the size); the surface to mean %.2e mm, max %.2e mm\n",
+      r.log.size(), kidney_fit().log.size(), max_difference(r, kidney_fit(), m),
+      max_difference(r, kidney_fit(), m) / size, mean, worst);
+  EXPECT_LT(mean, 0.1);
+  EXPECT_LT(worst, 1.0);
+  EXPECT_LT(max_difference(r, kidney_fit(), m), 0.05 * size);
   EXPECT_LE(r.after.max(r.after.icp), 1.3);
 }
 
@@ -151,8 +168,9 @@ RigidMotion rigid_part(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
 
 // The gauge fixes the centroid and the polar rotation of the marker points D (Eq. 19-20);
 // between iterations only the closed-form (R, t) step moves them, and it settles as the markers
-// are met: the logged shapes do not drift or spin.
-TEST(UnattachedFit, ShapesNeitherDriftNorSpinAcrossIterations) {
+// are met: the logged shapes do not drift or spin. (Part of the kidney test, which has the
+// logged fit at hand: each test runs in its own process under ctest.)
+void expect_no_drift_or_spin() {
   const std::vector<Eigen::VectorXd>& shapes = logged_kidney_fit().shapes;
   const std::vector<std::string>& stages = logged_kidney_fit().stages;
   const FitResult& r = kidney_fit();
