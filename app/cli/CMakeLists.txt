@@ -8,6 +8,7 @@ target_link_libraries(pf_mask_surface PUBLIC pf_core PRIVATE VTK::CommonCore VTK
 
 add_executable(plasticfit-cli
   main.cpp
+  batch_command.cpp
   fit_command.cpp
   sigint_cancel.cpp
   info_command.cpp
@@ -16,6 +17,6 @@ add_executable(plasticfit-cli
   surface_command.cpp
 )
 target_link_libraries(plasticfit-cli PRIVATE pf_core pf_fit_job pf_io_volume pf_io_mesh pf_io_markers
-  pf_io_case pf_mask_surface CLI11::CLI11 nlohmann_json::nlohmann_json pf_warnings)
+  pf_io_case pf_io_project pf_mask_surface CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json pf_warnings)
 install(TARGETS plasticfit-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(plasticfit-cli PRIVATE PLASTICFIT_VERSION="${PROJECT_VERSION}")

@@ -17,8 +17,13 @@ void add_mesh_command(CLI::App& app);
 // equilibrium shape under a given plastic strain.
 void add_simulate_command(CLI::App& app);
 
-// `fit CASE -o OUTDIR`: fit an attached template to a case's markers; result meshes, report.json
-// and fit.log in OUTDIR. Exit code 2 when cancelled (Ctrl-C) or diverged, result written.
+// `fit CASE -o OUTDIR` (or `fit PROJECT --organ NAME`): fit an attached template to a case's
+// markers; result meshes, report.json and fit.log in OUTDIR. Exit code 2 when cancelled (Ctrl-C) or
+// diverged, result written.
 void add_fit_command(CLI::App& app);
+
+// `batch PROJECT [-j N] [-o OUTDIR]`: every organ of a project fitted on its own, N at a time,
+// with a summary report. Exit code 1 when an organ failed, 2 when cancelled or diverged.
+void add_batch_command(CLI::App& app);
 
 }  // namespace pf::cli

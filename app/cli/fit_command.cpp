@@ -1,12 +1,15 @@
-// `fit CASE -o OUTDIR`: fit an attached template to a case's markers (paper §3.3–3.4) and write
-// the result, its report and a per-iteration log. Ctrl-C stops at the next safe point and
-// writes the best result so far; so does a diverging fit. Exit code 0: finished; 1: bad input;
-// 2: cancelled or diverged (result written).
+// `fit CASE -o OUTDIR` / `fit PROJECT --organ NAME [-o OUTDIR]`: fit an attached template to a
+// case's (or a project organ's) markers (paper §3.3–3.4) and write the result, its report and a
+// per-iteration log. Ctrl-C stops at the next safe point and writes the best result so far; so
+// does a diverging fit. Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result
+// written).
 #include "app/cli/commands.h"
+#include "app/cli/fit_run.h"
+#include "app/cli/sigint_cancel.h"
 #include "app/fit_job/fit_outputs.h"
 #include "app/fit_job/marker_embedding.h"
 #include "app/fit_job/plastic_strain_input.h"
-#include "app/cli/sigint_cancel.h"
+#include "app/fit_job/project_fit_case.h"
 #include "app/fit_job/template_loading.h"
 #include "core/embedded_surface.h"
 #include "core/plastic_fit.h"
@@ -14,6 +17,7 @@
 #include "io/fit_case/fit_case.h"
 #include "io/fit_case/fit_report.h"
 #include "io/mesh/mesh_io.h"
+#include "io/project/project.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +26,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -35,30 +40,34 @@ constexpr double kHighResolutionOutsideLimit = 0.05;
 
 struct FitArgs {
   std::string case_path;
+  std::string organ;
   std::string output_dir;
   TetMeshOptions mesh_options;
 };
 
 // One line per iteration on stderr and one JSON line in fit.log, flushed as it happens so a
-// user can follow (tail -f) a long fit and a killed one leaves its log.
+// user can follow (tail -f) a long fit and a killed one leaves its log. Each stderr line is
+// written at once, so the lines of fits running side by side (batch) do not mix.
 class IterationLog {
  public:
-  explicit IterationLog(std::string path) : path_(std::move(path)), file_(path_, std::ios::trunc) {
+  IterationLog(std::string path, std::string prefix)
+      : path_(std::move(path)), prefix_(std::move(prefix)), file_(path_, std::ios::trunc) {
     if (!file_) throw FileError(path_, "cannot write the fit log");
   }
 
   void record(const FitIteration& it) {
     const MarkerErrors& e = it.errors;
-    std::cerr << "fit: " << it.stage << " iteration " << it.iteration << ": objective "
-              << it.objective << ", eta " << it.eta;
+    std::ostringstream out;
+    out << prefix_ << "fit: " << it.stage << " iteration " << it.iteration << ": objective "
+        << it.objective << ", eta " << it.eta;
     if (!e.icp.empty()) {
-      std::cerr << ", ICP mean " << e.mean(e.icp) << " max " << e.max(e.icp) << " mm";
+      out << ", ICP mean " << e.mean(e.icp) << " max " << e.max(e.icp) << " mm";
     } else if (!e.landmarks.empty()) {
-      std::cerr << ", landmarks mean " << e.mean(e.landmarks) << " max " << e.max(e.landmarks)
-                << " mm";
+      out << ", landmarks mean " << e.mean(e.landmarks) << " max " << e.max(e.landmarks) << " mm";
     }
-    if (it.clamped_tets > 0) std::cerr << ", Fp clamped in " << it.clamped_tets << " tets";
-    std::cerr << '\n';
+    if (it.clamped_tets > 0) out << ", Fp clamped in " << it.clamped_tets << " tets";
+    out << '\n';
+    std::cerr << out.str();
 
     nlohmann::ordered_json line = {{"stage", it.stage},
                                    {"iteration", it.iteration},
@@ -78,13 +87,14 @@ class IterationLog {
     file_ << line.dump() << '\n' << std::flush;
     // A full disk must not throw away an hour of fitting: say so once and go on.
     if (!file_ && !warned_) {
-      std::cerr << path_ << ": warning: cannot append to the fit log; the fit goes on\n";
+      std::cerr << prefix_ + path_ + ": warning: cannot append to the fit log; the fit goes on\n";
       warned_ = true;
     }
   }
 
  private:
   std::string path_;
+  std::string prefix_;
   std::ofstream file_;
   bool warned_ = false;
 };
@@ -110,11 +120,82 @@ EmbeddedSurface embed_high_resolution_surface(const std::string& path, const Mes
   return embedded;
 }
 
+// Writes `text` to stderr at once, each line starting with `prefix`.
+void print_prefixed(const std::string& prefix, const std::string& text) {
+  std::istringstream lines(text);
+  std::string out;
+  for (std::string line; std::getline(lines, line);) out += prefix + line + '\n';
+  std::cerr << out;
+}
+
+// The case and the output folder the command line names: a case (folder or JSON file) with -o,
+// or one organ of a project, with -o or its folder under the project's results.
+std::pair<FitCase, std::string> fit_job_of(const FitArgs& args) {
+  if (is_project_file(args.case_path)) {
+    const Project project = read_project(args.case_path);
+    if (args.organ.empty() && project.organs.size() != 1) {
+      std::string names;
+      for (const Organ& o : project.organs) names += (names.empty() ? "" : ", ") + o.name;
+      throw std::runtime_error(args.case_path + ": name the organ to fit with --organ NAME (" +
+                               (names.empty() ? "the project has no organs" : names) + ")");
+    }
+    const Organ* organ = &project.organs.front();
+    try {
+      if (!args.organ.empty()) organ = &project.organ(args.organ);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(args.case_path + ": " + e.what());
+    }
+    const auto index = static_cast<std::size_t>(organ - project.organs.data());
+    const std::string output_dir =
+        args.output_dir.empty()
+            ? organ_output_dirs(default_results_dir(args.case_path), project)[index]
+            : args.output_dir;
+    return {organ_fit_case(args.case_path, *organ), output_dir};
+  }
+  if (!args.organ.empty()) {
+    throw std::runtime_error(args.case_path + ": --organ is for projects (" + kProjectExtension +
+                             " files), not cases");
+  }
+  if (args.output_dir.empty()) {
+    throw std::runtime_error(args.case_path + ": a case needs an output folder (-o OUTDIR)");
+  }
+  return {read_fit_case(args.case_path), args.output_dir};
+}
+
 void run_fit(const FitArgs& args) {
+  const auto [fit_case, output_dir] = fit_job_of(args);
+  const FitJobSummary summary = run_fit_case(fit_case, output_dir, args.mesh_options, "", nullptr);
+  const MarkerErrors& after = summary.after;
+  std::cout << summary.files.surface << ": " << summary.iterations << " iterations in "
+            << summary.seconds << " s (" << summary.stop_reason << ")";
+  if (!after.icp.empty()) {
+    std::cout << ", ICP error mean " << after.mean(after.icp) << " mm, max " << after.max(after.icp)
+              << " mm";
+  }
+  if (!after.landmarks.empty()) {
+    std::cout << ", landmark error mean " << after.mean(after.landmarks) << " mm, max "
+              << after.max(after.landmarks) << " mm";
+  }
+  std::cout << "; report in " << summary.files.report << '\n';
+  if (summary.status != "finished") {
+    std::cerr << "plasticfit-cli: fit: "
+              << (summary.status == "cancelled" ? "cancelled"
+                                                : "the fit diverged (" + summary.stop_reason + ")")
+              << "; wrote the best result so far to " << output_dir << '\n';
+    throw CLI::RuntimeError(2);
+  }
+}
+
+}  // namespace
+
+FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_dir,
+                           const TetMeshOptions& mesh_options, const std::string& prefix,
+                           const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
-  const FitCase fit_case = read_fit_case(args.case_path);
-  const FitOutputFiles files = prepare_fit_output_dir(args.output_dir);
-  Mesh tet_mesh = load_template_tet_mesh(fit_case.template_path, args.mesh_options, std::cerr);
+  const FitOutputFiles files = prepare_fit_output_dir(output_dir);
+  std::ostringstream notes;
+  Mesh tet_mesh = load_template_tet_mesh(fit_case.template_path, mesh_options, notes);
+  print_prefixed(prefix, notes.str());
   Eigen::VectorXd initial_s;
   if (!fit_case.resume_from.empty()) {
     initial_s =
@@ -125,19 +206,21 @@ void run_fit(const FitArgs& args) {
     high_resolution = embed_high_resolution_surface(fit_case.high_resolution_surface, tet_mesh);
   }
   const FitInput input = fit_input(fit_case, std::move(tet_mesh), std::move(initial_s));
-  std::cerr << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
-            << " landmarks, " << input.icp_targets.size() << " ICP markers, "
-            << input.attachments.size() << " attachments (Ctrl-C stops and writes the best "
-            << "result so far)\n";
+  std::ostringstream started;
+  started << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
+          << " landmarks, " << input.icp_targets.size() << " ICP markers, "
+          << input.attachments.size() << " attachments (Ctrl-C stops and writes the best "
+          << "result so far)\n";
+  print_prefixed(prefix, started.str());
 
-  IterationLog log(files.log);
+  IterationLog log(files.log, prefix);
   FitResult result;
   {
-    const SigintCancel cancel;
+    std::optional<SigintCancel> sigint;
+    if (!cancel) cancel = sigint.emplace().flag();
     try {
       result = fit_attached(
-          input, fit_case.settings, [&](const FitProgress& p) { log.record(p.iteration); },
-          cancel.flag());
+          input, fit_case.settings, [&](const FitProgress& p) { log.record(p.iteration); }, cancel);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(fit_case.path + ": " + e.what());
     }
@@ -152,40 +235,29 @@ void run_fit(const FitArgs& args) {
   }
   const FitRun run{fit_case, input, result, seconds, high_resolution ? &carried : nullptr};
   write_fit_outputs(files, run, high_resolution ? &*high_resolution : nullptr);
-
-  const MarkerErrors& after = result.after;
-  std::cout << files.surface << ": " << result.log.size() << " iterations in " << seconds << " s ("
-            << result.stop_reason << ")";
-  if (!after.icp.empty()) {
-    std::cout << ", ICP error mean " << after.mean(after.icp) << " mm, max " << after.max(after.icp)
-              << " mm";
-  }
-  if (!after.landmarks.empty()) {
-    std::cout << ", landmark error mean " << after.mean(after.landmarks) << " mm, max "
-              << after.max(after.landmarks) << " mm";
-  }
-  std::cout << "; report in " << files.report << '\n';
-  if (result.cancelled || result.diverged) {
-    std::cerr << "plasticfit-cli: fit: "
-              << (result.cancelled ? "cancelled" : "the fit diverged (" + result.stop_reason + ")")
-              << "; wrote the best result so far to " << args.output_dir << '\n';
-    throw CLI::RuntimeError(2);
-  }
+  return {fit_status(result),
+          result.stop_reason,
+          static_cast<int>(result.log.size()),
+          seconds,
+          result.after,
+          files};
 }
-
-}  // namespace
 
 void add_fit_command(CLI::App& app) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "fit", "Fit an attached template to a case's landmarks, ICP markers and attachments");
+      "fit",
+      "Fit an attached template to a case's (or a project organ's) landmarks, ICP markers and "
+      "attachments");
   cmd->add_option("case", args->case_path,
                   "Case folder (template.obj|.stl|.ply|.vtu, landmarks.csv, icp.csv, "
-                  "attachments.csv, plasticfit.json) or JSON case file")
+                  "attachments.csv, plasticfit.json), JSON case file, or project (.plasticfit)")
       ->required();
+  cmd->add_option("--organ", args->organ,
+                  "Project: the organ to fit (needed when the project has several)");
   cmd->add_option("-o,--output", args->output_dir,
-                  "Folder for result.obj, result.vtu, report.json, fit.log (created if needed)")
-      ->required();
+                  "Folder for result.obj, result.vtu, report.json, fit.log (created if needed; "
+                  "for a project, default <project folder>/results/<organ>)");
   cmd->add_option("--max-volume", args->mesh_options.max_volume,
                   "Surface template: largest tet volume in mm^3 (0: no bound)")
       ->capture_default_str();

@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   CLI::App app{"PlasticFit command line: scans, meshes and fits without a display"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("plasticfit-cli ") + PLASTICFIT_VERSION);
+  pf::cli::add_batch_command(app);
   pf::cli::add_fit_command(app);
   pf::cli::add_info_command(app);
   pf::cli::add_mesh_command(app);

@@ -55,8 +55,9 @@ void read_marker_kind(const std::string& file, const char* kind, MarkerSet& into
   }
 }
 
-// A file name from an organ's name: letters, digits, '-', '_' and '.' kept, others '_'.
-std::string file_stem(const std::string& name) {
+}  // namespace
+
+std::string organ_file_stem(const std::string& name) {
   std::string stem;
   for (const char c : name) {
     const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
@@ -65,8 +66,6 @@ std::string file_stem(const std::string& name) {
   }
   return stem.empty() ? "organ" : stem;
 }
-
-}  // namespace
 
 const Organ& Project::organ(const std::string& name) const {
   for (const Organ& o : organs) {
@@ -154,7 +153,7 @@ void save_project(const std::string& path, Project& project) {
       if (file.empty()) {
         if (only.empty()) return;
         // Organs whose names differ only in punctuation must not share a file.
-        const std::string stem = file_stem(organ.name);
+        const std::string stem = organ_file_stem(organ.name);
         for (int n = 1; file.empty() || used.count(file); ++n) {
           const std::string suffix = n == 1 ? "" : "-" + std::to_string(n);
           file = (dir / (stem + suffix + "." + kind + ".mrk.json")).string();

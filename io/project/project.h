@@ -83,6 +83,10 @@ struct Project {
   Organ& organ(const std::string& name);
 };
 
+// A file or folder name made from an organ's name: letters, digits, '-', '_' and '.' kept,
+// anything else '_'.
+std::string organ_file_stem(const std::string& name);
+
 // Reads the project file and every organ's marker files. Throws pf::FileError naming the file
 // for: not JSON, another format or version, a missing key, a value of the wrong type, an
 // unknown key, two organs with one name, a broken marker file (naming that file), and named

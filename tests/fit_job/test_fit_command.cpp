@@ -12,11 +12,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <csignal>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -183,43 +178,6 @@ TEST(FitCommand, ResumesFromAPreviousResultsPlasticStrain) {
   EXPECT_NE(refused.err.find((dir / "template.obj").string()), std::string::npos) << refused.err;
 }
 
-// Runs the CLI with stderr on a pipe and sends it SIGINT once the first iteration is reported,
-// as a user pressing Ctrl-C would. Its stdout is discarded.
-CliRun run_cli_interrupted_after_first_iteration(const std::vector<std::string>& args) {
-  CliRun run;
-  int pipe_ends[2];
-  if (pipe(pipe_ends) != 0) return run;
-  const std::string cli = test::cli_executable().string();
-  const pid_t child = fork();
-  if (child == 0) {
-    dup2(pipe_ends[1], STDERR_FILENO);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    close(pipe_ends[0]);
-    std::vector<char*> argv{const_cast<char*>(cli.c_str())};
-    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-    argv.push_back(nullptr);
-    execv(cli.c_str(), argv.data());
-    _exit(127);
-  }
-  close(pipe_ends[1]);
-  bool interrupted = false;
-  char buffer[4096];
-  ssize_t count = 0;
-  while ((count = read(pipe_ends[0], buffer, sizeof buffer)) > 0) {
-    run.err.append(buffer, static_cast<std::size_t>(count));
-    if (!interrupted && run.err.find(" iteration 1:") != std::string::npos) {
-      kill(child, SIGINT);
-      interrupted = true;
-    }
-  }
-  close(pipe_ends[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
-  run.exit_code = test::exit_code_of(status);
-  return run;
-}
-
 TEST(FitCommand, CtrlCStopsAndWritesTheBestResultSoFar) {
   const fs::path dir = fresh_folder("cli_cancel");
   const Mesh box = box_surface(2.5);
@@ -227,8 +185,8 @@ TEST(FitCommand, CtrlCStopsAndWritesTheBestResultSoFar) {
   write_markers(dir);
   const fs::path out = dir / "out";
   // A few thousand tets: iterations long enough that the fit is still running at the signal.
-  const CliRun run = run_cli_interrupted_after_first_iteration(
-      {"fit", dir.string(), "-o", out.string(), "--max-volume", "0.5"});
+  const CliRun run = test::run_cli_interrupted_at(
+      {"fit", dir.string(), "-o", out.string(), "--max-volume", "0.5"}, " iteration 1:");
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("cancelled"), std::string::npos) << run.err;
   const nlohmann::json report = nlohmann::json::parse(read_text(out / "report.json"));

@@ -20,4 +20,8 @@ int exit_code_of(int wait_status);
 // and stderr are kept as stdout.txt and stderr.txt in the current test's folder.
 CliRun run_cli(const std::vector<std::string>& args);
 
+// As run_cli, but sends SIGINT (a user's Ctrl-C) once stderr holds `trigger`, e.g.
+// " iteration 1:" for a fit that has begun.
+CliRun run_cli_interrupted_at(const std::vector<std::string>& args, const std::string& trigger);
+
 }  // namespace pf::test
