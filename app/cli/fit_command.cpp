@@ -1,8 +1,9 @@
-// `fit CASE -o OUTDIR` / `fit PROJECT --organ NAME [-o OUTDIR]`: fit an attached template to a
-// case's (or a project organ's) markers (paper §3.3–3.4) and write the result, its report and a
-// per-iteration log. Ctrl-C stops at the next safe point and writes the best result so far; so
-// does a diverging fit. Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result
-// written).
+// `fit CASE -o OUTDIR` / `fit PROJECT --organ NAME [-o OUTDIR]`: fit a template to a case's (or
+// a project organ's) markers and write the result, its report and a per-iteration log; held by
+// the case's attachments (paper §3.3–3.4), or, without attachments, un-attached from a
+// similarity alignment to the markers (§3.5–3.7), which is then the report's "before". Ctrl-C
+// stops at the next safe point and writes the best result so far; so does a diverging fit.
+// Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result written).
 #include "app/cli/commands.h"
 #include "app/cli/fit_run.h"
 #include "app/cli/sigint_cancel.h"
@@ -209,8 +210,9 @@ FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_di
   std::ostringstream started;
   started << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
           << " landmarks, " << input.icp_targets.size() << " ICP markers, "
-          << input.attachments.size() << " attachments (Ctrl-C stops and writes the best "
-          << "result so far)\n";
+          << input.attachments.size() << " attachments"
+          << (input.attachments.empty() ? " (un-attached: starts from a similarity alignment)" : "")
+          << " (Ctrl-C stops and writes the best result so far)\n";
   print_prefixed(prefix, started.str());
 
   IterationLog log(files.log, prefix);
@@ -247,8 +249,8 @@ void add_fit_command(CLI::App& app) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
       "fit",
-      "Fit an attached template to a case's (or a project organ's) landmarks, ICP markers and "
-      "attachments");
+      "Fit a template to a case's (or a project organ's) landmarks, ICP markers and attachments "
+      "(none: un-attached)");
   cmd->add_option("case", args->case_path,
                   "Case folder (template.obj|.stl|.ply|.vtu, landmarks.csv, icp.csv, "
                   "attachments.csv, plasticfit.json), JSON case file, or project (.plasticfit)")
