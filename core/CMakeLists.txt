@@ -4,6 +4,7 @@ add_library(pf_core STATIC
   aabb_tree.cpp
   attachment_springs.cpp
   binary_mask.cpp
+  boundary_sampling.cpp
   box_tet_mesh.cpp
   brent_minimizer.cpp
   conjugate_gradient.cpp
@@ -18,7 +19,9 @@ add_library(pf_core STATIC
   material_point.cpp
   mesh.cpp
   marker_rows.cpp
+  mask_boundary_surface.cpp
   mesh_topology.cpp
+  overlap_metrics.cpp
   plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp
@@ -28,9 +31,11 @@ add_library(pf_core STATIC
   self_intersections.cpp
   similarity_alignment.cpp
   similarity_transform.cpp
+  slice_contours.cpp
   stable_neo_hookean.cpp
   surface_closest_point.cpp
   surface_check.cpp
+  surface_voxelization.cpp
   tet_block_pattern.cpp
   tet_boundary.cpp
   tet_element.cpp
