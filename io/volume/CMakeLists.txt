@@ -5,6 +5,7 @@ find_package(ZLIB REQUIRED)
 find_package(GDCM REQUIRED CONFIG)
 add_library(pf_io_volume STATIC
   volume_reader.cpp
+  volume_writer.cpp
   nifti_header.cpp
   slice_stack.cpp
   dicom_series.cpp
