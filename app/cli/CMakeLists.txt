@@ -8,14 +8,18 @@ target_link_libraries(pf_mask_surface PUBLIC pf_core PRIVATE VTK::CommonCore VTK
 
 add_executable(plasticfit-cli
   main.cpp
+  evaluate_command.cpp
+  evaluation_inputs.cpp
   fit_command.cpp
   fit_outputs.cpp
   sigint_cancel.cpp
   info_command.cpp
+  labelmap_command.cpp
   marker_embedding.cpp
   mesh_command.cpp
   output_folder.cpp
   plastic_strain_input.cpp
+  sample_boundary_command.cpp
   simulate_command.cpp
   surface_command.cpp
   template_loading.cpp

@@ -21,4 +21,13 @@ void add_simulate_command(CLI::App& app);
 // and fit.log in OUTDIR. Exit code 2 when cancelled (Ctrl-C) or diverged, result written.
 void add_fit_command(CLI::App& app);
 
+// `labelmap SURFACE --like SCAN -o OUT.nii.gz`: a closed surface as a label map on a scan's grid.
+void add_labelmap_command(CLI::App& app);
+
+// `evaluate SURFACE --mask MASK [--json OUT]`: Dice and surface distances to a reference mask.
+void add_evaluate_command(CLI::App& app);
+
+// `sample-boundary MASK [-n 300] -o icp.csv`: clinician-like ICP markers on a mask's outline.
+void add_sample_boundary_command(CLI::App& app);
+
 }  // namespace pf::cli

@@ -7,9 +7,12 @@ int main(int argc, char** argv) {
   CLI::App app{"PlasticFit command line: scans, meshes and fits without a display"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("plasticfit-cli ") + PLASTICFIT_VERSION);
+  pf::cli::add_evaluate_command(app);
   pf::cli::add_fit_command(app);
   pf::cli::add_info_command(app);
+  pf::cli::add_labelmap_command(app);
   pf::cli::add_mesh_command(app);
+  pf::cli::add_sample_boundary_command(app);
   pf::cli::add_simulate_command(app);
   pf::cli::add_surface_command(app);
   try {
