@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Remakes the demo's brain template from the MNI152 grey + white matter maps, placed over the demo
-# subject's brain (centroid and volume of its skull-strip mask). Needs a built plasticfit-cli.
+# subject's brain (centroid and volume of its skull-strip mask), and the brain fit case
+# (brain_case/: that template and ICP markers on the subject's skull-strip mask, no
+# attachments). Needs a built plasticfit-cli.
 # Usage: resources/demo/make_demo.sh [path/to/plasticfit-cli]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -12,3 +14,10 @@ data=$here/../../../shared/data/volumes
   --threshold 51 --smooth-mm 2.5 --grid-mm 2.5 --target-vertices 3000 \
   --align-to "$data/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz" --align-threshold 0 \
   -o "$here/brain_template.obj"
+# The brain fit case: 300 ICP markers on the outline of the subject's brain in 8 axial, 8 coronal
+# and 8 sagittal slices, evenly spaced along each outline, as a clinician would click them.
+# Fit it with: plasticfit-cli fit resources/demo/brain_case -o OUTDIR
+mkdir -p "$here/brain_case"
+cp "$here/brain_template.obj" "$here/brain_case/template.obj"
+"$cli" sample-boundary "$data/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz" -n 300 --slices 8 \
+  -o "$here/brain_case/icp.csv"

@@ -5,3 +5,7 @@ add_executable(bench_equilibrium bench_equilibrium.cpp)
 target_link_libraries(bench_equilibrium PRIVATE pf_core pf_warnings)
 add_executable(bench_fit bench_fit.cpp)
 target_link_libraries(bench_fit PRIVATE pf_core pf_warnings)
+add_executable(bench_brain_case bench_brain_case.cpp)
+target_link_libraries(bench_brain_case PRIVATE pf_core pf_io_volume pf_io_mesh pf_io_markers
+  pf_warnings)
+target_compile_definitions(bench_brain_case PRIVATE PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
