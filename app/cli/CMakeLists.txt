@@ -11,20 +11,15 @@ add_executable(plasticfit-cli
   evaluate_command.cpp
   evaluation_inputs.cpp
   fit_command.cpp
-  fit_outputs.cpp
   sigint_cancel.cpp
   info_command.cpp
   labelmap_command.cpp
-  marker_embedding.cpp
   mesh_command.cpp
-  output_folder.cpp
-  plastic_strain_input.cpp
   sample_boundary_command.cpp
   simulate_command.cpp
   surface_command.cpp
-  template_loading.cpp
 )
-target_link_libraries(plasticfit-cli PRIVATE pf_core pf_io_volume pf_io_mesh pf_io_markers
+target_link_libraries(plasticfit-cli PRIVATE pf_core pf_fit_job pf_io_volume pf_io_mesh pf_io_markers
   pf_io_case pf_mask_surface CLI11::CLI11 nlohmann_json::nlohmann_json pf_warnings)
 install(TARGETS plasticfit-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(plasticfit-cli PRIVATE PLASTICFIT_VERSION="${PROJECT_VERSION}")
