@@ -2,7 +2,11 @@
 // skull-strip mask. Prints Dice and surface distances of the template as placed, after the
 // similarity alignment to the case's ICP markers (the "before" of a fit), and of a fit result
 // when one is given, with the time each step takes (median of 3 runs).
-// Usage: bench_brain_case [RESULT_SURFACE]   (e.g. the result.obj of `plasticfit-cli fit`)
+// Usage: bench_brain_case [RESULT_SURFACE], e.g. after
+//   plasticfit-cli fit resources/demo/brain_case -o OUT     (about 23 minutes on 2 busy cores)
+//   bench_brain_case OUT/result.obj
+// The fit's own start is the same similarity alignment (align_template_to_markers from the ICP
+// markers on the same surface), so "before" here is the fit's "before".
 #include "core/binary_mask.h"
 #include "core/overlap_metrics.h"
 #include "core/similarity_alignment.h"
