@@ -6,6 +6,7 @@ add_library(pf_core STATIC
   binary_mask.cpp
   contact_region.cpp
   contact_separation.cpp
+  boundary_sampling.cpp
   box_tet_mesh.cpp
   brent_minimizer.cpp
   conjugate_gradient.cpp
@@ -20,8 +21,10 @@ add_library(pf_core STATIC
   material_point.cpp
   mesh.cpp
   marker_rows.cpp
+  mask_boundary_surface.cpp
   mesh_topology.cpp
   penetration_detection.cpp
+  overlap_metrics.cpp
   plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp
@@ -33,9 +36,11 @@ add_library(pf_core STATIC
   self_intersections.cpp
   similarity_alignment.cpp
   similarity_transform.cpp
+  slice_contours.cpp
   stable_neo_hookean.cpp
   surface_closest_point.cpp
   surface_check.cpp
+  surface_voxelization.cpp
   tet_block_pattern.cpp
   tet_boundary.cpp
   tet_element.cpp

@@ -9,11 +9,15 @@ target_link_libraries(pf_mask_surface PUBLIC pf_core PRIVATE VTK::CommonCore VTK
 add_executable(plasticfit-cli
   main.cpp
   batch_command.cpp
+  evaluate_command.cpp
+  evaluation_inputs.cpp
   fit_command.cpp
   sigint_cancel.cpp
   info_command.cpp
+  labelmap_command.cpp
   mesh_command.cpp
   separate_command.cpp
+  sample_boundary_command.cpp
   simulate_command.cpp
   surface_command.cpp
 )

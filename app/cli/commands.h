@@ -29,5 +29,13 @@ void add_separate_command(CLI::App& app);
 // `batch PROJECT [-j N] [-o OUTDIR]`: every organ of a project fitted on its own, N at a time,
 // with a summary report. Exit code 1 when an organ failed, 2 when cancelled or diverged.
 void add_batch_command(CLI::App& app);
+// `labelmap SURFACE --like SCAN -o OUT.nii.gz`: a closed surface as a label map on a scan's grid.
+void add_labelmap_command(CLI::App& app);
+
+// `evaluate SURFACE --mask MASK [--json OUT]`: Dice and surface distances to a reference mask.
+void add_evaluate_command(CLI::App& app);
+
+// `sample-boundary MASK [-n 300] -o icp.csv`: clinician-like ICP markers on a mask's outline.
+void add_sample_boundary_command(CLI::App& app);
 
 }  // namespace pf::cli
