@@ -4,6 +4,7 @@ add_library(pf_core STATIC
   aabb_tree.cpp
   attachment_springs.cpp
   binary_mask.cpp
+  block_cholesky.cpp
   box_tet_mesh.cpp
   brent_minimizer.cpp
   conjugate_gradient.cpp

@@ -26,28 +26,23 @@ class Stopwatch {
 }  // namespace
 
 EquilibriumLinearization::EquilibriumLinearization(const EquilibriumSolver& solver)
-    : solver_(solver), plastic_derivative_(solver.model().plastic_derivative_pattern()) {
-  cholesky_.cholmod().print = 0;
-}
+    : solver_(solver), plastic_derivative_(solver.model().plastic_derivative_pattern()) {}
 
 bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& s) {
   Stopwatch watch(timings_.factorization);
   stiffness_ = solver_.total_hessian(x, s, HessianKind::exact);
-  if (!analyzed_) {
-    cholesky_.analyzePattern(stiffness_);
-    analyzed_ = true;
-  }
-  cholesky_.factorize(stiffness_);
-  factorized_ = cholesky_.info() == Eigen::Success;
+  // The symbolic analysis of the first call is kept: K's pattern is the mesh's.
+  const bool factorized = cholesky_.factorize(stiffness_);
   solver_.model().assemble_gradient_plastic_derivative(x, s, plastic_derivative_);
-  return factorized_;
+  return factorized;
 }
 
 Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& rows) {
-  if (!factorized_) throw std::logic_error("marker_jacobian: K is not factorized");
+  if (!cholesky_.factorized()) throw std::logic_error("marker_jacobian: K is not factorized");
   Stopwatch watch(timings_.z_solves);
-  const Eigen::MatrixXd rhs = Eigen::MatrixXd(rows.transpose());
-  const Eigen::MatrixXd yt = cholesky_.solve(rhs).transpose();  // rows x 3n
+  Eigen::MatrixXd y = Eigen::MatrixXd(rows.transpose());
+  cholesky_.solve_in_place(y);
+  const Eigen::MatrixXd yt = y.transpose();  // rows x 3n
   const SparseMatrixd& d = plastic_derivative_;
   Eigen::MatrixXd z(rows.rows(), d.cols());
   // Column j of Z = -Yᵀ D(:, j): D has 12 entries per column (the tet's four vertices).
@@ -61,7 +56,8 @@ Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& r
 }
 
 Eigen::MatrixXd EquilibriumLinearization::uniform_marker_jacobian(const SparseMatrixd& rows) {
-  if (!factorized_) throw std::logic_error("uniform_marker_jacobian: K is not factorized");
+  if (!cholesky_.factorized())
+    throw std::logic_error("uniform_marker_jacobian: K is not factorized");
   Stopwatch watch(timings_.z_solves);
   const SparseMatrixd& d = plastic_derivative_;
   Eigen::MatrixXd du = Eigen::MatrixXd::Zero(d.rows(), 6);
@@ -71,7 +67,7 @@ Eigen::MatrixXd EquilibriumLinearization::uniform_marker_jacobian(const SparseMa
 }
 
 Eigen::VectorXd EquilibriumLinearization::shape_change(const Eigen::VectorXd& ds) {
-  if (!factorized_) throw std::logic_error("shape_change: K is not factorized");
+  if (!cholesky_.factorized()) throw std::logic_error("shape_change: K is not factorized");
   Stopwatch watch(timings_.shape_changes);
   const Eigen::VectorXd force_change = plastic_derivative_ * ds;
   return -cholesky_.solve(force_change);

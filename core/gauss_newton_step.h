@@ -5,10 +5,10 @@
 // (K = ∂f_net/∂x, D = ∂f_net/∂s), Z = R J, the step solves (L² + ZᵀZ) Δs = -(L² s + Zᵀ r̂),
 // and dx = J Δs predicts the new equilibrium. J and H are never formed: K is factorized once
 // per iteration, Z = -Yᵀ D with K Y = Rᵀ (K is symmetric), and H is solved by Woodbury.
+#include "core/block_cholesky.h"
 #include "core/equilibrium_solver.h"
 #include "core/woodbury_solver.h"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/Core>
 
 namespace pf {
@@ -44,9 +44,7 @@ class EquilibriumLinearization {
   const EquilibriumSolver& solver_;
   SparseMatrixd stiffness_;
   SparseMatrixd plastic_derivative_;
-  Eigen::CholmodSupernodalLLT<SparseMatrixd, Eigen::Lower> cholesky_;
-  bool analyzed_ = false;
-  bool factorized_ = false;
+  BlockCholesky cholesky_;
   LinearizationTimings timings_;
 };
 

@@ -1,9 +1,10 @@
 #include "core/woodbury_solver.h"
 
+#include "core/block_cholesky.h"
 #include "core/plastic_laplacian.h"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/LU>
+#include <tbb/parallel_for.h>
 
 #include <array>
 #include <cmath>
@@ -69,7 +70,7 @@ struct WoodburySolver::Impl {
   Eigen::Index m = 0;
   std::array<double, 6> weight{};
   Eigen::SparseMatrix<double> laplacian;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> grounded;
+  BlockCholesky grounded;
 
   Eigen::MatrixXd z;
   Eigen::MatrixXd z_psi;  // Z Psi (k x 6)
@@ -81,9 +82,7 @@ struct WoodburySolver::Impl {
   // to zero); the second mean removal makes it the one orthogonal to the constants.
   void apply_scalar_pseudo_inverse(Eigen::MatrixXd& g) const {
     g.rowwise() -= g.colwise().mean();
-    g.bottomRows(m - 1) = grounded.solve(g.bottomRows(m - 1));
-    if (grounded.info() != Eigen::Success)
-      throw std::runtime_error("solve with the grounded tet Laplacian failed");
+    grounded.solve_in_place(g.bottomRows(m - 1));
     g.row(0).setZero();
     g.rowwise() -= g.colwise().mean();
   }
@@ -91,7 +90,8 @@ struct WoodburySolver::Impl {
   // Component k of Z as an m x k matrix (the right-hand sides of the Laplacian solve).
   Eigen::MatrixXd component_transposed(int component) const {
     Eigen::MatrixXd out(m, z.rows());
-    for (Eigen::Index t = 0; t < m; ++t) out.row(t) = z.col(6 * t + component).transpose();
+    tbb::parallel_for(Eigen::Index(0), m,
+                      [&](Eigen::Index t) { out.row(t) = z.col(6 * t + component).transpose(); });
     return out;
   }
 
@@ -125,8 +125,7 @@ WoodburySolver::WoodburySolver(const Eigen::SparseMatrix<double>& scalar_laplaci
   impl_->weight = plastic_laplacian_weights();
   impl_->laplacian = scalar_laplacian;
   const Eigen::SparseMatrix<double> grounded = scalar_laplacian.bottomRightCorner(m - 1, m - 1);
-  impl_->grounded.compute(grounded);
-  if (impl_->grounded.info() != Eigen::Success) {
+  if (!impl_->grounded.factorize(grounded)) {
     throw std::invalid_argument("the tet Laplacian grounded at tet 0 is not positive definite");
   }
 }
