@@ -26,4 +26,12 @@ ResolvedFitWeights resolve_fit_weights(const FitSettings& settings, double size,
   return w;
 }
 
+FitSettings with_resolved_weights(FitSettings settings, const ResolvedFitWeights& weights) {
+  settings.alpha = weights.alpha;
+  settings.beta = weights.beta;
+  settings.attachment_stiffness = weights.attachment_stiffness;
+  settings.icp_max_error_stop = weights.icp_max_error_stop;
+  return settings;
+}
+
 }  // namespace pf

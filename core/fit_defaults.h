@@ -28,4 +28,7 @@ constexpr double kReferenceTetCount = 5000.0;
 // diagonal `size` (mm) and its tet count. Throws std::invalid_argument for size <= 0 or no tets.
 ResolvedFitWeights resolve_fit_weights(const FitSettings& settings, double size, int tet_count);
 
+// `settings` with the derived fields replaced by their resolved values.
+FitSettings with_resolved_weights(FitSettings settings, const ResolvedFitWeights& weights);
+
 }  // namespace pf

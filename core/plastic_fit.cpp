@@ -103,6 +103,7 @@ class AttachedFit {
   FitResult run() {
     const Clock::time_point start = Clock::now();
     const Eigen::VectorXd rest = model_.rest_positions();
+    result_.settings = with_resolved_weights(settings_, weights_);
     result_.before = errors_at(rest);
     const bool resume = input_.initial_s.size() > 0;
     s_ = resume ? input_.initial_s : identity_plastic_strains(model_.tet_count());

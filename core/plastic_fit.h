@@ -81,6 +81,7 @@ struct FitResult {
   // Where the time went: "factorization" (K), "Z solves", "Woodbury", "line-search equilibria",
   // "closest points", "other".
   std::vector<std::pair<std::string, double>> phase_seconds;
+  FitSettings settings;  // those the fit ran with, the derived weights and ICP stop resolved
   double objective = 0;  // of the returned iterate, in its stage's terms
   int clamp_events = 0;
   std::string stop_reason;  // "max ICP error reached", "step below eta_stop", ...

@@ -118,7 +118,9 @@ std::string fit_report_json(const FitRun& run) {
                                          {"max_snap_distance_mm", surface.max_snap_distance}};
   }
   if (!run.fit_case.resume_from.empty()) report["resumed_from"] = run.fit_case.resume_from;
-  report["settings"] = fit_settings_json(run.fit_case.settings);
+  // As the case gave them (0: derive from the template) and as the fit used them.
+  report["settings"] = {{"given", fit_settings_json(run.fit_case.settings)},
+                        {"used", fit_settings_json(result.settings)}};
   return report.dump(2) + "\n";
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // report.json of a fit: per-marker residuals with labels, mean/max per marker kind before and
 // after, iterations, per-stage times, Fp clamps, why it stopped, tet quality before and after,
-// and the settings used. What a researcher reads to judge a result without opening it.
+// and the settings as given and as used (derived values resolved). What a researcher reads to judge
+// a result without opening it.
 #include "core/plastic_fit.h"
 #include "io/fit_case/fit_case.h"
 

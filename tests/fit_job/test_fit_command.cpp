@@ -52,14 +52,16 @@ Mesh with_uvs(Mesh mesh) {
 }
 
 // Attachments on both end faces, ICP markers on the four long faces of the stretched copy.
-void write_markers(const fs::path& dir) {
+// `far_end_shift` moves the attachment targets of the end at x = 20 along x.
+void write_markers(const fs::path& dir, double far_end_shift = 0.0) {
   std::vector<MarkerPair> attachments;
   for (const double x : {0.0, kSize.x()}) {
     for (const auto& [y, z] : std::vector<std::pair<double, double>>{
              {2.5, 2.5}, {7.5, 2.5}, {2.5, 7.5}, {7.5, 7.5}, {5, 5}}) {
       const Eigen::Vector3d p(x, y, z);
+      const Eigen::Vector3d shift(x > 0 ? far_end_shift : 0.0, 0, 0);
       attachments.push_back(
-          {"end " + std::to_string(attachments.size() + 1), p, stretched(p), false});
+          {"end " + std::to_string(attachments.size() + 1), p, stretched(p) + shift, false});
     }
   }
   write_pair_csv((dir / "attachments.csv").string(), attachments);
@@ -113,8 +115,16 @@ TEST(FitCommand, FitsAStretchedBoxFromAFolderCase) {
   EXPECT_EQ(report["markers"]["attachments"][0]["label"], "end 1");
   EXPECT_GE(report["iterations"].get<int>(), 1);
   EXPECT_GT(report["tet_quality"]["after"]["min_dihedral_degrees"].get<double>(), 0.0);
-  EXPECT_EQ(report["settings"]["max_iterations_per_stage"], FitSettings{}.max_iterations_per_stage);
-  EXPECT_EQ(report["settings"]["eta_stop"], FitSettings{}.eta_stop);
+  const nlohmann::json& given = report["settings"]["given"];
+  const nlohmann::json& used = report["settings"]["used"];
+  EXPECT_EQ(given["max_iterations_per_stage"], FitSettings{}.max_iterations_per_stage);
+  EXPECT_EQ(used["eta_stop"], FitSettings{}.eta_stop);
+  // No plasticfit.json: the weights were derived from the template, and the report says how.
+  for (const char* derived : {"alpha", "beta", "attachment_stiffness", "icp_max_error_stop"}) {
+    EXPECT_EQ(given[derived], 0.0) << derived;
+    EXPECT_GT(used[derived].get<double>(), 0.0) << derived;
+  }
+  EXPECT_LT(used["icp_max_error_stop"].get<double>(), 0.1) << "1e-3 of the 25 mm box";
 
   const Mesh tets = read_mesh((out / "result.vtu").string());
   ASSERT_GT(tets.tets.rows(), 0);
@@ -235,6 +245,35 @@ TEST(FitCommand, CtrlCStopsAndWritesTheBestResultSoFar) {
   EXPECT_EQ(report["status"], "cancelled");
   EXPECT_EQ(read_mesh((out / "result.obj").string()).vertices.rows(), box.vertices.rows());
   EXPECT_TRUE(fs::exists(out / "result.vtu"));
+}
+
+// Attachments that contradict each other: the far end's are pulled 20 mm past the near end,
+// which would turn the box inside out. The fit says it diverged, exits with 2 and still writes
+// its best shape, the report and the log.
+TEST(FitCommand, ADivergingFitSaysSoAndStillWritesItsResult) {
+  const fs::path dir = fresh_folder("cli_diverged");
+  const Mesh box = box_surface(2.5);
+  write_mesh((dir / "template.obj").string(), box);
+  write_markers(dir, -kStretch * kSize.x() - 20.0);
+  const fs::path out = dir / "out";
+  const CliRun run = run_cli({"fit", dir.string(), "-o", out.string()});
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("the fit diverged"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("wrote the best result so far to " + out.string()), std::string::npos)
+      << run.err;
+
+  const nlohmann::json report = nlohmann::json::parse(read_text(out / "report.json"));
+  EXPECT_EQ(report["status"], "diverged");
+  EXPECT_NE(report["stop_reason"].get<std::string>().find("equilibrium"), std::string::npos)
+      << report["stop_reason"];
+  EXPECT_EQ(report["markers"]["attachments"].size(), 10u);
+  const Mesh surface = read_mesh((out / "result.obj").string());
+  ASSERT_EQ(surface.vertices.rows(), box.vertices.rows());
+  EXPECT_EQ(surface.triangles, box.triangles);
+  EXPECT_TRUE(surface.vertices.allFinite());
+  const Mesh tets = read_mesh((out / "result.vtu").string());
+  EXPECT_EQ(tets.cell_data.at("s").rows(), tets.tets.rows());
+  EXPECT_TRUE(fs::exists(out / "fit.log"));
 }
 
 TEST(FitCommand, ABrokenCaseExitsWithOneAndNamesTheFile) {
