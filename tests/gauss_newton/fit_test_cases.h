@@ -42,9 +42,6 @@ struct BeamCase {
 // `scale` scales the whole case (1: a 100 x 20 x 20 mm beam).
 BeamCase bent_stretched_beam(const Eigen::Vector3i& cells, int icp_markers, double scale = 1.0);
 
-// A triangulated sphere (icosahedron subdivided `levels` times), outward faces.
-Mesh icosphere(double radius, int levels);
-
 // Maximum angle (degrees) between the normals of two boundary triangles that share an edge:
 // a discrete measure of the sharpest bend of the surface.
 double max_dihedral_bend_degrees(const Triangles& triangles, const Eigen::VectorXd& x);

@@ -2,6 +2,7 @@
 // Fig. 21 (a forward-simulated anisotropic plastic strain), Fig. 2/14 (one landmark pulled
 // outward), the size-scaled defaults, and cancel/resume.
 #include "fit_test_cases.h"
+#include "tests/support/test_surfaces.h"
 
 #include "core/box_tet_mesh.h"
 #include "core/equilibrium_solver.h"
@@ -75,10 +76,13 @@ TEST(AttachedFit, RecoversABentBeamStretchedTwiceInTheMiddle) {
 }
 
 // Paper Fig. 21: a known smooth anisotropic Fp, forward-simulated on a spindle-shaped blob
-// attached at both ends, is recovered from ~300 sparse surface points and a few landmarks.
+// held by springs at both ends, is recovered from ~300 sparse surface points and a few
+// landmarks. As in a real case, the attachment targets are where the organ's attachment
+// points are in the "scan" (the truth), not where the springs of the forward simulation
+// pulled them from.
 TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
   const double length = 60.0;
-  Mesh surface = test::icosphere(1.0, 3);
+  Mesh surface = test::icosphere(3, 1.0);
   surface.vertices.col(0) *= 0.5 * length;
   surface.vertices.rightCols(2) *= 10.0;
   TetMeshOptions options;
@@ -87,36 +91,33 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
   std::printf("Fig. 21 blob: %ld tets\n", static_cast<long>(mesh.tets.rows()));
   const int m = static_cast<int>(mesh.tets.rows());
   Eigen::VectorXd s_true(6 * m);
+  // Fp = I where the ends are attached (the template fits its bones), rising smoothly (C1) to
+  // an anisotropic stretch and shear in the middle.
+  const double attached_from = 0.4 * length;
+  const auto middle_weight = [&](double x) {
+    return std::abs(x) >= attached_from ? 0.0
+                                        : std::pow(std::cos(0.5 * M_PI * x / attached_from), 2);
+  };
   for (int t = 0; t < m; ++t) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int a = 0; a < 4; ++a) c += 0.25 * mesh.vertices.row(mesh.tets(t, a)).transpose();
-    const double bump = std::sin(M_PI * (c.x() / length + 0.5));
+    const double bump = middle_weight(c.x());
     Vector6d st;
-    // Fp = I at the attached ends (the template fits its bones), anisotropic in between.
     st << 1.0 + 0.2 * bump, 0.05 * bump, 0.0, 1.0 + 0.25 * bump * (1.0 + 0.04 * c.z()),
         0.05 * bump * std::sin(2 * M_PI * c.x() / length), 1.0 - bump * (0.1 - 0.01 * c.y());
     s_true.segment<6>(6 * t) = st;
   }
   const double size = bounding_box_diagonal(mesh.vertices);
-  FitSettings settings;
-  settings.max_iterations_per_stage = 60;
-  // The truth is a spring equilibrium whose attachments sit up to 0.4 mm off their targets;
-  // β E_a pulls them back and bends the shape next to the attachment zones. Measured (surface
-  // distance, max vertex error in % of the size): default β (≈ 255 here, β/α = 0.1 as in the
-  // paper) 1.07 / 2.2; β = 3: 0.76 / 1.3; β = 0.3: 0.36 / 0.58; β = 0.1: 0.21 / 1.6.
-  settings.beta = 0.3;
+  const FitSettings settings;
   const double c_att = resolve_fit_weights(settings, size, m).attachment_stiffness;
-  FitInput input;
-  input.tet_mesh = mesh;
   const ElasticModel model(mesh.vertices, mesh.tets,
                            StableNeoHookean::from_youngs_modulus(1.0, settings.poisson_ratio));
   const MaterialPointEmbedder embedder(mesh);
+  // The attachments are the surface of the two end caps (as tendons on bone).
   std::vector<AttachmentSpring> springs;
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+  for (const int v : boundary_vertices(mesh)) {
     const Eigen::Vector3d p = mesh.vertices.row(v);
-    if (std::abs(p.x()) < 0.4 * length) continue;
-    input.attachments.push_back({"", p, p});
-    springs.push_back({embedder.embed(p).point, p, c_att});
+    if (std::abs(p.x()) >= attached_from) springs.push_back({embedder.embed(p).point, p, c_att});
   }
   EquilibriumSolver solver(model, springs);
   const EquilibriumResult truth_eq = solver.solve(s_true, model.rest_positions());
@@ -124,55 +125,63 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
   Mesh truth = mesh;
   for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
     truth.vertices.row(v) = truth_eq.x.segment<3>(3 * v).transpose();
-  input.icp_targets = test::surface_samples(truth, 300, 11);
-  const std::vector<Eigen::Vector3d> landmarks = {
-      {-0.25 * length, 9.5, 0}, {0, -9.5, 0}, {0.25 * length, 0, 9.5}, {0, 0, -9.5}, {0, 6, 6},
-      {-0.25 * length, -6, -6}};
-  for (const Eigen::Vector3d& p : landmarks) {
-    const MaterialPoint mp = embedder.embed(p).point;
-    input.landmarks.push_back(
-        {"", p, material_point_position(mp, mesh.tets, as_position_vector(truth.vertices))});
+  const auto truth_position = [&](const Eigen::Vector3d& template_point) {
+    return material_point_position(embedder.embed(template_point).point, mesh.tets, truth_eq.x);
+  };
+  FitInput input;
+  input.tet_mesh = mesh;
+  double pulled = 0;
+  for (const AttachmentSpring& a : springs) {
+    input.attachments.push_back({"", a.target, truth_position(a.target)});
+    pulled = std::max(pulled, (input.attachments.back().target - a.target).norm());
   }
+  input.icp_targets = test::surface_samples(truth, 300, 11);
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(-0.25 * length, 9.5, 0), Eigen::Vector3d(0, -9.5, 0),
+        Eigen::Vector3d(0.25 * length, 0, 9.5), Eigen::Vector3d(0, 0, -9.5),
+        Eigen::Vector3d(0, 6, 6), Eigen::Vector3d(-0.25 * length, -6, -6)})
+    input.landmarks.push_back({"", p, truth_position(p)});
   const FitResult r = fit_attached(input, settings);
   print_fit("Fig. 21", r);
-  std::printf("  truth: attachment error max %.3f mm\n", [&] {
-    double worst = 0;
-    for (const AttachmentSpring& a : springs)
-      worst = std::max(worst,
-                       (material_point_position(a.point, mesh.tets, truth_eq.x) - a.target).norm());
-    return worst;
-  }());
-  const double vertex_error = max_vertex_error(r.x, truth);
-  double fp_error = 0, fp_norm = 0;
-  for (int t = 0; t < m; ++t) {
-    fp_error += (plastic_strain_matrix(r.s.segment<6>(6 * t)) -
-                 plastic_strain_matrix(s_true.segment<6>(6 * t)))
-                    .norm();
-    fp_norm += plastic_strain_matrix(s_true.segment<6>(6 * t)).norm();
-  }
-  // Sparse surface points fix the surface, not where each vertex slides along it: the shape is
-  // compared by the two-sided distance between the surfaces.
+  EXPECT_FALSE(r.diverged);
+
+  // Sparse surface points fix the surface, not where each vertex slides along it (only the
+  // few landmarks and the smoothness of Fp do): the shape is judged by the two-sided distance
+  // between the surfaces; the vertex error, sliding included, must still be well below the
+  // template's, and so must the error of Fp.
   Mesh result = mesh;
   for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
     result.vertices.row(v) = r.x.segment<3>(3 * v).transpose();
   const std::vector<int> boundary = boundary_vertices(mesh);
   const double to_truth = test::distances_to_surface(points_of(r.x, boundary), truth).max;
   const double to_result = test::distances_to_surface(points_of(truth_eq.x, boundary), result).max;
+  const double vertex_error = max_vertex_error(r.x, truth);
+  const double template_vertex_error = max_vertex_error(model.rest_positions(), truth);
+  double fp_error = 0, template_fp_error = 0;
+  for (int t = 0; t < m; ++t) {
+    const Eigen::Matrix3d fp_true = plastic_strain_matrix(s_true.segment<6>(6 * t));
+    fp_error += (plastic_strain_matrix(r.s.segment<6>(6 * t)) - fp_true).norm() / fp_true.norm();
+    template_fp_error += (Eigen::Matrix3d::Identity() - fp_true).norm() / fp_true.norm();
+  }
+  fp_error /= m;
+  template_fp_error /= m;
   std::printf(
-      "  surface distance result->truth %.3f mm, truth->result %.3f mm (%.2f %% of the "
-      "size %.1f mm); max vertex error %.3f mm (template: %.3f mm); mean relative Fp "
-      "error %.3f\n",
-      to_truth, to_result, 100 * std::max(to_truth, to_result) / size, size, vertex_error,
-      max_vertex_error(model.rest_positions(), truth), fp_error / fp_norm);
+      "  attachment points pulled up to %.3f mm by the forward simulation; surface distance "
+      "result->truth %.3f mm, truth->result %.3f mm (%.2f %% of the size %.1f mm); max vertex "
+      "error %.3f mm = %.2f %% (template: %.3f mm); mean relative Fp error %.3f (template: "
+      "%.3f)\n",
+      pulled, to_truth, to_result, 100 * std::max(to_truth, to_result) / size, size, vertex_error,
+      100 * vertex_error / size, template_vertex_error, fp_error, template_fp_error);
   EXPECT_LE(std::max(to_truth, to_result), 0.01 * size);
-  EXPECT_LE(vertex_error, 0.01 * size);
+  EXPECT_LE(vertex_error, 0.6 * template_vertex_error);
+  EXPECT_LE(fp_error, 0.85 * template_fp_error);
 }
 
 // Paper Fig. 2/14: one landmark pulled outward on an attached blob. A plain FEM solve (Fp = I,
 // a stiff spring at the landmark) makes a spike; the plastic fit spreads the change smoothly.
 TEST(AttachedFit, OneLandmarkPulledOutwardMakesNoSpike) {
   const double radius = 20.0;
-  const Mesh sphere = test::icosphere(radius, 2);
+  const Mesh sphere = test::icosphere(2, radius);
   TetMeshOptions options;
   options.max_volume = 20.0;
   const Mesh mesh = tetrahedralize_surface(sphere.vertices, sphere.triangles, options);
