@@ -1,6 +1,7 @@
 #include "core/block_cholesky.h"
 
 #include <cholmod.h>
+#include <dlfcn.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -17,6 +18,32 @@ namespace {
 // Columns per block: measured on a 35k-tet Laplacian factor, per-column time falls from 1 to
 // ~64 columns and rises again beyond.
 constexpr Eigen::Index kMaxBlockColumns = 64;
+
+// OpenBLAS runs single-threaded while the blocks run in parallel: its own threads on top of
+// ours oversubscribe the cores, and its spin-waiting made the solves 3-4x slower in wall time
+// on a busy machine. Looked up at run time: the BLAS behind CHOLMOD may not be OpenBLAS.
+class SingleThreadedBlas {
+ public:
+  SingleThreadedBlas() {
+    using Get = int (*)();
+    const auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    set_ = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    if (get && set_) {
+      threads_ = get();
+      if (threads_ > 1) set_(1);
+    }
+  }
+  ~SingleThreadedBlas() {
+    if (set_ && threads_ > 1) set_(threads_);
+  }
+  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
+  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
+
+ private:
+  using Set = void (*)(int);
+  Set set_ = nullptr;
+  int threads_ = 0;
+};
 
 // One thread's CHOLMOD workspace, with the solution and scratch buffers kept between blocks.
 struct Workspace {
@@ -124,11 +151,14 @@ void BlockCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const {
                                 " rows, the matrix " + std::to_string(n));
   const Eigen::Index cols = b.cols();
   if (cols == 0) return;
+  // As few blocks of at most kMaxBlockColumns as give every thread the same number.
   const Eigen::Index threads = std::max(1, tbb::this_task_arena::max_concurrency());
-  const Eigen::Index block =
-      std::clamp<Eigen::Index>((cols + threads - 1) / threads, 1, kMaxBlockColumns);
+  const Eigen::Index rounds =
+      (cols + threads * kMaxBlockColumns - 1) / (threads * kMaxBlockColumns);
+  const Eigen::Index block = (cols + threads * rounds - 1) / (threads * rounds);
   const Eigen::Index blocks = (cols + block - 1) / block;
   std::atomic<bool> failed{false};
+  const SingleThreadedBlas single_threaded_blas;
   tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index j) {
     Workspace& w = d.workspaces.local();
     const Eigen::Index first = j * block, count = std::min(block, cols - first);

@@ -6,17 +6,22 @@
 #include <Eigen/LU>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-// OpenBLAS (through CHOLMOD's BLAS) runs the one large dense product, W^T W, threaded and with
-// the machine's widest vector units; Eigen's own kernels here would be single-threaded SSE2.
+// OpenBLAS (through CHOLMOD's BLAS) runs the large dense products, W^T W and those with Z,
+// threaded and with the machine's widest vector units; Eigen's own kernels here would be
+// single-threaded SSE2.
 extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
                        const double* alpha, const double* a, const int* lda, const double* beta,
                        double* c, const int* ldc);
+extern "C" void dgemv_(const char* trans, const int* m, const int* n, const double* alpha,
+                       const double* a, const int* lda, const double* x, const int* incx,
+                       const double* beta, double* y, const int* incy);
 
 namespace pf {
 
@@ -41,6 +46,17 @@ void add_gram_upper(const Eigen::MatrixXd& a, Eigen::MatrixXd& c) {
   const int lda = static_cast<int>(a.outerStride()), ldc = static_cast<int>(c.outerStride());
   const double one = 1.0;
   dsyrk_("U", "T", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
+// y += op(A) x with op(A) = A or A^T: a pass over a Z of often a gigabyte, memory-bound, so
+// worth both cores.
+void add_product(const Eigen::MatrixXd& a, bool transposed, const Eigen::VectorXd& x,
+                 Eigen::VectorXd& y) {
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
+  const int lda = std::max(1, static_cast<int>(a.outerStride())), one_step = 1;
+  const double one = 1.0;
+  dgemv_(transposed ? "T" : "N", &rows, &cols, &one, a.data(), &lda, x.data(), &one_step, &one,
+         y.data(), &one_step);
 }
 
 // Whether the graph of the off-diagonal entries connects all rows (else L has more than 6
@@ -181,11 +197,13 @@ Eigen::VectorXd WoodburySolver::Impl::woodbury(const Eigen::VectorXd& h) const {
   // y = B^-1 h - B^-1 Zhat^T M^-1 Zhat B^-1 h, with B^-1 Psi = -Psi.
   const Eigen::VectorXd b = base_inverse(h);
   Eigen::VectorXd u(k + 6);
-  u.head(k).noalias() = z * b;
+  Eigen::VectorXd zb = Eigen::VectorXd::Zero(k);
+  add_product(z, false, b, zb);
+  u.head(k) = zb;
   u.tail<6>() = psi_t(b);
   const Eigen::VectorXd v = capacitance.solve(u);
-  Eigen::VectorXd zt_v(6 * m);
-  zt_v.noalias() = z.transpose() * v.head(k);
+  Eigen::VectorXd zt_v = Eigen::VectorXd::Zero(6 * m);
+  add_product(z, true, Eigen::VectorXd(v.head(k)), zt_v);
   Eigen::VectorXd y = b - base_inverse(zt_v);
   Components psi_v = Components::Constant(m, 6, inv_sqrt_m);
   for (int j = 0; j < 6; ++j) psi_v.col(j) *= v(k + j);
@@ -240,8 +258,9 @@ Eigen::VectorXd WoodburySolver::apply_hessian(const Eigen::VectorXd& y) const {
   const Impl& d = *impl_;
   Eigen::VectorXd hy = apply_laplacian(apply_laplacian(y));
   if (d.z.rows() > 0) {
-    const Eigen::VectorXd zy = d.z * y;
-    hy.noalias() += d.z.transpose() * zy;
+    Eigen::VectorXd zy = Eigen::VectorXd::Zero(d.z.rows());
+    add_product(d.z, false, y, zy);
+    add_product(d.z, true, zy, hy);
   }
   return hy;
 }

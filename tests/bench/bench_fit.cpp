@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 
 int main(int argc, char** argv) {
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
               m, static_cast<long>(mesh.vertices.rows()), input.attachments.size(),
               input.landmarks.size(), input.icp_targets.size());
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const pf::FitResult r = pf::fit_attached(input, settings, [](const pf::FitProgress& p) {
     const pf::MarkerErrors& e = p.iteration.errors;
     std::printf("  %-28s %2d objective %.6g eta %.3f evaluations %d ICP max %.3f mm (%.2f s)\n",
@@ -80,8 +82,11 @@ int main(int argc, char** argv) {
   });
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("total %.1f s, %zu iterations, stop: %s, clamps %d\n", total, r.log.size(),
-              r.stop_reason.c_str(), r.clamp_events);
+  // Process CPU time (all threads): on a machine shared with other jobs the wall time
+  // overstates what the fit costs on idle cores.
+  const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  std::printf("total %.1f s wall, %.1f s CPU, %zu iterations, stop: %s, clamps %d\n", total, cpu,
+              r.log.size(), r.stop_reason.c_str(), r.clamp_events);
   for (const auto& [stage, seconds] : r.stage_seconds)
     std::printf("  stage %-28s %7.2f s\n", stage.c_str(), seconds);
   for (const auto& [phase, seconds] : r.phase_seconds)
