@@ -1,10 +1,9 @@
 #pragma once
 // A sparse symmetric positive definite Cholesky factorization (CHOLMOD, supernodal) whose
 // solves with many right-hand sides run in blocks of columns, one block per task across the
-// cores. CHOLMOD's supernodal solve with hundreds of columns at once is no faster per column
-// than one column at a time (the rows of the right-hand side it gathers per supernode are
-// far apart in memory); blocks of a few dozen columns are several times faster, and each
-// thread solves its blocks with its own CHOLMOD workspace.
+// cores, each thread with its own CHOLMOD workspace. Measured on a 35k-tet Laplacian factor
+// (one thread): 600 columns at once took ~2x longer per column than blocks of 64, whose rows
+// of the right-hand side CHOLMOD gathers per supernode stay closer together in memory.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
