@@ -7,6 +7,7 @@ add_library(pf_core STATIC
   contact_region.cpp
   contact_separation.cpp
   boundary_sampling.cpp
+  block_cholesky.cpp
   box_tet_mesh.cpp
   brent_minimizer.cpp
   conjugate_gradient.cpp

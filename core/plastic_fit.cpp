@@ -119,6 +119,7 @@ class TemplateFit {
 
   FitResult run() {
     const Clock::time_point start = Clock::now();
+    result_.settings = with_resolved_weights(settings_, weights_);
     result_.before = errors_at(start_x_);
     result_.alignment = alignment_;
     const bool resume = input_.initial_s.size() > 0;

@@ -1,21 +1,27 @@
 #include "core/woodbury_solver.h"
 
+#include "core/block_cholesky.h"
 #include "core/plastic_laplacian.h"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/LU>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-// OpenBLAS (through CHOLMOD's BLAS) runs the one large dense product, W^T W, threaded and with
-// the machine's widest vector units; Eigen's own kernels here would be single-threaded SSE2.
+// OpenBLAS (through CHOLMOD's BLAS) runs the large dense products, W^T W and those with Z,
+// threaded and with the machine's widest vector units; Eigen's own kernels here would be
+// single-threaded SSE2.
 extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
                        const double* alpha, const double* a, const int* lda, const double* beta,
                        double* c, const int* ldc);
+extern "C" void dgemv_(const char* trans, const int* m, const int* n, const double* alpha,
+                       const double* a, const int* lda, const double* x, const int* incx,
+                       const double* beta, double* y, const int* incy);
 
 namespace pf {
 
@@ -40,6 +46,17 @@ void add_gram_upper(const Eigen::MatrixXd& a, Eigen::MatrixXd& c) {
   const int lda = static_cast<int>(a.outerStride()), ldc = static_cast<int>(c.outerStride());
   const double one = 1.0;
   dsyrk_("U", "T", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
+// y += op(A) x with op(A) = A or A^T: a pass over a Z of often a gigabyte, memory-bound, so
+// worth both cores.
+void add_product(const Eigen::MatrixXd& a, bool transposed, const Eigen::VectorXd& x,
+                 Eigen::VectorXd& y) {
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
+  const int lda = std::max(1, static_cast<int>(a.outerStride())), one_step = 1;
+  const double one = 1.0;
+  dgemv_(transposed ? "T" : "N", &rows, &cols, &one, a.data(), &lda, x.data(), &one_step, &one,
+         y.data(), &one_step);
 }
 
 // Whether the graph of the off-diagonal entries connects all rows (else L has more than 6
@@ -69,7 +86,7 @@ struct WoodburySolver::Impl {
   Eigen::Index m = 0;
   std::array<double, 6> weight{};
   Eigen::SparseMatrix<double> laplacian;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> grounded;
+  BlockCholesky grounded;
 
   Eigen::MatrixXd z;
   Eigen::MatrixXd z_psi;  // Z Psi (k x 6)
@@ -81,9 +98,7 @@ struct WoodburySolver::Impl {
   // to zero); the second mean removal makes it the one orthogonal to the constants.
   void apply_scalar_pseudo_inverse(Eigen::MatrixXd& g) const {
     g.rowwise() -= g.colwise().mean();
-    g.bottomRows(m - 1) = grounded.solve(g.bottomRows(m - 1));
-    if (grounded.info() != Eigen::Success)
-      throw std::runtime_error("solve with the grounded tet Laplacian failed");
+    grounded.solve_in_place(g.bottomRows(m - 1));
     g.row(0).setZero();
     g.rowwise() -= g.colwise().mean();
   }
@@ -91,7 +106,8 @@ struct WoodburySolver::Impl {
   // Component k of Z as an m x k matrix (the right-hand sides of the Laplacian solve).
   Eigen::MatrixXd component_transposed(int component) const {
     Eigen::MatrixXd out(m, z.rows());
-    for (Eigen::Index t = 0; t < m; ++t) out.row(t) = z.col(6 * t + component).transpose();
+    tbb::parallel_for(Eigen::Index(0), m,
+                      [&](Eigen::Index t) { out.row(t) = z.col(6 * t + component).transpose(); });
     return out;
   }
 
@@ -125,8 +141,7 @@ WoodburySolver::WoodburySolver(const Eigen::SparseMatrix<double>& scalar_laplaci
   impl_->weight = plastic_laplacian_weights();
   impl_->laplacian = scalar_laplacian;
   const Eigen::SparseMatrix<double> grounded = scalar_laplacian.bottomRightCorner(m - 1, m - 1);
-  impl_->grounded.compute(grounded);
-  if (impl_->grounded.info() != Eigen::Success) {
+  if (!impl_->grounded.factorize(grounded)) {
     throw std::invalid_argument("the tet Laplacian grounded at tet 0 is not positive definite");
   }
 }
@@ -182,11 +197,13 @@ Eigen::VectorXd WoodburySolver::Impl::woodbury(const Eigen::VectorXd& h) const {
   // y = B^-1 h - B^-1 Zhat^T M^-1 Zhat B^-1 h, with B^-1 Psi = -Psi.
   const Eigen::VectorXd b = base_inverse(h);
   Eigen::VectorXd u(k + 6);
-  u.head(k).noalias() = z * b;
+  Eigen::VectorXd zb = Eigen::VectorXd::Zero(k);
+  add_product(z, false, b, zb);
+  u.head(k) = zb;
   u.tail<6>() = psi_t(b);
   const Eigen::VectorXd v = capacitance.solve(u);
-  Eigen::VectorXd zt_v(6 * m);
-  zt_v.noalias() = z.transpose() * v.head(k);
+  Eigen::VectorXd zt_v = Eigen::VectorXd::Zero(6 * m);
+  add_product(z, true, Eigen::VectorXd(v.head(k)), zt_v);
   Eigen::VectorXd y = b - base_inverse(zt_v);
   Components psi_v = Components::Constant(m, 6, inv_sqrt_m);
   for (int j = 0; j < 6; ++j) psi_v.col(j) *= v(k + j);
@@ -241,8 +258,9 @@ Eigen::VectorXd WoodburySolver::apply_hessian(const Eigen::VectorXd& y) const {
   const Impl& d = *impl_;
   Eigen::VectorXd hy = apply_laplacian(apply_laplacian(y));
   if (d.z.rows() > 0) {
-    const Eigen::VectorXd zy = d.z * y;
-    hy.noalias() += d.z.transpose() * zy;
+    Eigen::VectorXd zy = Eigen::VectorXd::Zero(d.z.rows());
+    add_product(d.z, false, y, zy);
+    add_product(d.z, true, zy, hy);
   }
   return hy;
 }
