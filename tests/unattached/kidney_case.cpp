@@ -1,6 +1,7 @@
 #include "kidney_case.h"
 
 #include "core/tet_mesher.h"
+#include "tests/support/test_surfaces.h"
 
 #include <Eigen/Geometry>
 
@@ -39,7 +40,7 @@ std::vector<FitPair> extreme_landmarks(const Vertices& surface, const PointMap& 
 KidneyCase kidney_case(int levels, double max_volume, int icp_markers, unsigned seed,
                        double scale) {
   KidneyCase c;
-  const Mesh sphere = icosphere(25.0 * scale, levels);
+  const Mesh sphere = test::icosphere(levels, 25.0 * scale);
   TetMeshOptions options;
   options.max_volume = max_volume;
   c.template_mesh = tetrahedralize_surface(sphere.vertices, sphere.triangles, options);
