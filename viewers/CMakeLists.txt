@@ -11,12 +11,14 @@ target_link_libraries(pf_viewer_geometry PUBLIC pf_core PRIVATE pf_warnings)
 add_library(pf_viewers STATIC
   cursor_crosshair.cpp
   four_up_view.cpp
+  mesh_coloring.cpp
   mesh_contour.cpp
   mesh_to_vtk.cpp
   render_widget.cpp
   slice_image.cpp
   slice_view.cpp
   slice_view_events.cpp
+  surface_actor.cpp
   view_labels.cpp
   viewer_scene.cpp
   volume_to_vtk.cpp

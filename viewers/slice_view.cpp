@@ -40,6 +40,12 @@ SliceView::SliceView(ViewerScene* scene, SliceOrientation orientation, QWidget* 
     impl_->rebuildContours();
     impl_->render();
   });
+  connect(scene, &ViewerScene::meshStyleChanged, this, [this] {
+    impl_->rebuildContours();
+    impl_->render();
+  });
+  // The cutters read the moved points on the next render.
+  connect(scene, &ViewerScene::meshGeometryChanged, this, [this] { impl_->render(); });
   connect(scene, &ViewerScene::cursorChanged, this, [this] {
     impl_->followCursor();
     impl_->render();

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -116,6 +117,7 @@ struct SliceView::Impl {
     contours.clear();
     for (int m = 0; m < scene->meshCount(); ++m) {
       contours.push_back(std::make_unique<MeshContour>(scene->meshSurface(m), scene->meshColor(m)));
+      contours.back()->actor()->SetVisibility(scene->meshVisible(m));
       view.renderer->AddActor(contours.back()->actor());
     }
     followCursor();

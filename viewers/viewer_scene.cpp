@@ -5,8 +5,11 @@
 #include "viewers/volume_to_vtk.h"
 
 #include <vtkImageData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace pf {
@@ -16,6 +19,8 @@ struct ViewerScene::Impl {
     QString name;
     QColor color;
     vtkSmartPointer<vtkPolyData> surface;
+    bool visible = true;
+    MeshColoring coloring;
   };
   std::shared_ptr<const Volume> volume;
   vtkSmartPointer<vtkImageData> image;
@@ -57,7 +62,7 @@ vtkImageData* ViewerScene::voxelImage() const { return impl_->image; }
 
 int ViewerScene::addMesh(const Mesh& mesh, const QString& name) {
   const int index = meshCount();
-  impl_->meshes.push_back({name, mesh_palette_color(index), surface_polydata(mesh)});
+  impl_->meshes.push_back({name, mesh_palette_color(index), surface_polydata(mesh), true, {}});
   emit meshesChanged();
   return index;
 }
@@ -73,6 +78,54 @@ vtkPolyData* ViewerScene::meshSurface(int index) const { return impl_->meshes.at
 void ViewerScene::removeAllMeshes() {
   impl_->meshes.clear();
   emit meshesChanged();
+}
+
+void ViewerScene::removeMesh(int index) {
+  impl_->meshes.erase(impl_->meshes.begin() + index);
+  emit meshesChanged();
+}
+
+void ViewerScene::setMeshVertices(int index, const Vertices& vertices) {
+  vtkPoints* points = impl_->meshes.at(index).surface->GetPoints();
+  if (points->GetNumberOfPoints() != vertices.rows()) {
+    throw std::invalid_argument("setMeshVertices: " + std::to_string(vertices.rows()) +
+                                " positions for a mesh of " +
+                                std::to_string(points->GetNumberOfPoints()) + " vertices");
+  }
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+    points->SetPoint(v, vertices(v, 0), vertices(v, 1), vertices(v, 2));
+  points->Modified();
+  impl_->meshes[index].surface->Modified();
+  emit meshGeometryChanged(index);
+}
+
+void ViewerScene::setMeshVisible(int index, bool visible) {
+  impl_->meshes.at(index).visible = visible;
+  emit meshStyleChanged(index);
+}
+
+bool ViewerScene::meshVisible(int index) const { return impl_->meshes.at(index).visible; }
+
+void ViewerScene::setMeshColor(int index, const QColor& color) {
+  impl_->meshes.at(index).color = color;
+  emit meshStyleChanged(index);
+}
+
+void ViewerScene::setMeshColoring(int index, MeshColoring coloring) {
+  Impl::SceneMesh& mesh = impl_->meshes.at(index);
+  const Eigen::Index expected =
+      coloring.per_triangle ? mesh.surface->GetNumberOfPolys() : mesh.surface->GetNumberOfPoints();
+  if (!coloring.empty() && coloring.values.size() != expected) {
+    throw std::invalid_argument("setMeshColoring: " + std::to_string(coloring.values.size()) +
+                                " values for " + std::to_string(expected) +
+                                (coloring.per_triangle ? " triangles" : " vertices"));
+  }
+  mesh.coloring = std::move(coloring);
+  emit meshStyleChanged(index);
+}
+
+const MeshColoring& ViewerScene::meshColoring(int index) const {
+  return impl_->meshes.at(index).coloring;
 }
 
 Eigen::Vector3d ViewerScene::cursor() const { return impl_->cursor; }

@@ -4,6 +4,7 @@
 // Views observe it through signals. VTK types are only forward-declared here.
 #include "core/mesh.h"
 #include "core/volume.h"
+#include "viewers/mesh_coloring.h"
 #include "viewers/window_level.h"
 
 #include <QColor>
@@ -41,6 +42,18 @@ class ViewerScene : public QObject {
   QColor meshColor(int index) const;
   vtkPolyData* meshSurface(int index) const;  // triangles, LPS mm
   void removeAllMeshes();
+  // Removes one mesh; the later ones move down one index.
+  void removeMesh(int index);
+
+  // A fit's live result: new positions for the same vertices (LPS mm).
+  void setMeshVertices(int index, const Vertices& vertices);
+  // Shown in every view or hidden (contours and 3D surface alike).
+  void setMeshVisible(int index, bool visible);
+  bool meshVisible(int index) const;
+  void setMeshColor(int index, const QColor& color);
+  // A scalar field painted on the mesh in the 3D view, with a colour bar; empty: solid colour.
+  void setMeshColoring(int index, MeshColoring coloring);
+  const MeshColoring& meshColoring(int index) const;
 
   Eigen::Vector3d cursor() const;
   // Moves the linked cursor; clamped into the volume when there is one.
@@ -55,6 +68,8 @@ class ViewerScene : public QObject {
  signals:
   void volumeChanged();
   void meshesChanged();
+  void meshGeometryChanged(int index);  // positions only
+  void meshStyleChanged(int index);     // visibility, colour or coloring
   void cursorChanged(const Eigen::Vector3d& lps);
   void windowLevelChanged();
 

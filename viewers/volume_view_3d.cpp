@@ -2,6 +2,7 @@
 
 #include "viewers/render_widget.h"
 #include "viewers/slice_image.h"
+#include "viewers/surface_actor.h"
 #include "viewers/viewer_scene.h"
 
 #include <QKeyEvent>
@@ -11,12 +12,13 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkImageActor.h>
+#include <vtkLookupTable.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
 
 #include <vector>
 
@@ -27,24 +29,38 @@ struct VolumeView3D::Impl {
   RenderWidget view;
   std::vector<std::unique_ptr<SliceImage>> planes;
   std::vector<vtkSmartPointer<vtkActor>> surfaces;
+  vtkSmartPointer<vtkScalarBarActor> color_bar = vtkSmartPointer<vtkScalarBarActor>::New();
 
   explicit Impl(ViewerScene* s) : scene(s) {
     for (SliceOrientation orientation : all_slice_orientations)
       planes.push_back(std::make_unique<SliceImage>(orientation));
+    color_bar->SetNumberOfLabels(5);
+    color_bar->SetLabelFormat("%.3g");
+    // Along the bottom, where the title has the view's width.
+    color_bar->SetOrientationToHorizontal();
+    color_bar->SetPosition(0.1, 0.02);
+    color_bar->SetWidth(0.8);
+    color_bar->SetHeight(0.14);
+    color_bar->UnconstrainedFontSizeOn();
+    color_bar->GetTitleTextProperty()->SetFontSize(14);
+    color_bar->GetLabelTextProperty()->SetFontSize(12);
+    color_bar->VisibilityOff();
   }
 
+  // The bar shows the first visible mesh painted with a field.
   void rebuildSurfaces() {
     for (auto& actor : surfaces) view.renderer->RemoveActor(actor);
     surfaces.clear();
+    color_bar->VisibilityOff();
     for (int m = 0; m < scene->meshCount(); ++m) {
-      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      mapper->SetInputData(scene->meshSurface(m));
-      auto actor = vtkSmartPointer<vtkActor>::New();
-      actor->SetMapper(mapper);
-      const QColor color = scene->meshColor(m);
-      actor->GetProperty()->SetColor(color.redF(), color.greenF(), color.blueF());
-      // Translucent so the slice planes stay visible through the template.
-      actor->GetProperty()->SetOpacity(0.6);
+      const MeshColoring& coloring = scene->meshColoring(m);
+      auto actor = surface_actor(scene->meshSurface(m), scene->meshColor(m), coloring);
+      actor->SetVisibility(scene->meshVisible(m));
+      if (!coloring.empty() && scene->meshVisible(m) && !color_bar->GetVisibility()) {
+        color_bar->SetLookupTable(coloring_lookup_table(coloring));
+        color_bar->SetTitle(coloring.title.toStdString().c_str());
+        color_bar->VisibilityOn();
+      }
       view.renderer->AddActor(actor);
       surfaces.push_back(actor);
     }
@@ -75,6 +91,7 @@ VolumeView3D::VolumeView3D(ViewerScene* scene, QWidget* parent)
   impl_->view.widget->installEventFilter(this);
   setObjectName("view_3d");
   for (auto& plane : impl_->planes) impl_->view.renderer->AddViewProp(plane->actor());
+  impl_->view.renderer->AddViewProp(impl_->color_bar);
 
   connect(scene, &ViewerScene::volumeChanged, this, [this] {
     for (auto& plane : impl_->planes) {
@@ -87,6 +104,14 @@ VolumeView3D::VolumeView3D(ViewerScene* scene, QWidget* parent)
   connect(scene, &ViewerScene::meshesChanged, this, [this] {
     impl_->rebuildSurfaces();
     if (!impl_->scene->volume()) impl_->resetCamera();
+    impl_->render();
+  });
+  connect(scene, &ViewerScene::meshStyleChanged, this, [this] {
+    impl_->rebuildSurfaces();
+    impl_->render();
+  });
+  connect(scene, &ViewerScene::meshGeometryChanged, this, [this] {
+    impl_->view.renderer->ResetCameraClippingRange();
     impl_->render();
   });
   connect(scene, &ViewerScene::cursorChanged, this, [this](const Eigen::Vector3d& lps) {
@@ -107,6 +132,10 @@ QWidget* VolumeView3D::renderArea() const { return impl_->view.widget; }
 void VolumeView3D::resetView() {
   impl_->resetCamera();
   impl_->render();
+}
+
+QString VolumeView3D::colorBarTitle() const {
+  return impl_->color_bar->GetVisibility() ? QString(impl_->color_bar->GetTitle()) : QString();
 }
 
 QImage VolumeView3D::renderedImage() const { return render_widget_image(impl_->view); }

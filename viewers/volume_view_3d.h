@@ -2,8 +2,10 @@
 // The 3D view of a ViewerScene: the three slice planes (textured with the scan) at the linked
 // cursor and the template meshes as surfaces, in LPS mm. Rotate with the left mouse button,
 // pan with the middle one, zoom with the wheel or right drag; R resets the view (seen from the
-// front, a little from the left and above, head up).
+// front, a little from the left and above, head up). A mesh painted with a scalar field
+// (ViewerScene::setMeshColoring) gets a colour bar at the right.
 #include <QImage>
+#include <QString>
 #include <QWidget>
 
 #include <memory>
@@ -22,6 +24,8 @@ class VolumeView3D : public QWidget {
   QWidget* renderArea() const;
   void resetView();
   QImage renderedImage() const;
+  // The colour bar's title while a mesh painted with a field is shown, else empty.
+  QString colorBarTitle() const;
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

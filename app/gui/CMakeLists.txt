@@ -1,4 +1,5 @@
 # The Qt application `plasticfit`. Everything but main() is a library the GUI tests link.
+add_subdirectory(fitting)
 add_library(pf_gui_app STATIC
   command_line.cpp
   demo_files.cpp
@@ -16,7 +17,7 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_io_volume pf_io_mesh pf_io_common Qt5::Widgets
+  PUBLIC pf_viewers pf_gui_fitting pf_io_volume pf_io_mesh pf_io_common Qt5::Widgets
   PRIVATE pf_warnings)
 
 add_executable(plasticfit main.cpp)

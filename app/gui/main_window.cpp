@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/recent_files.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
@@ -64,6 +65,7 @@ void MainWindow::createMenus() {
   recent_menu_ = file->addMenu("&Recent files");
   updateRecentMenu();
   file->addAction("Open d&emo", this, &MainWindow::openDemo);
+  fitting_ = new FittingUi(this, scene_, file);
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 

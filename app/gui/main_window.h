@@ -13,6 +13,7 @@ class QDockWidget;
 
 namespace pf {
 
+class FittingUi;
 class FourUpView;
 class ViewerScene;
 
@@ -25,6 +26,7 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene() const { return scene_; }
   FourUpView* views() const { return views_; }
+  FittingUi* fitting() const { return fitting_; }
 
   // Each returns false after telling the user why (a message box naming the file).
   bool openVolume(const QString& path, const QString& series_uid = {});
@@ -53,6 +55,7 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene_;
   FourUpView* views_;
+  FittingUi* fitting_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QLabel* position_label_ = nullptr;
   QDockWidget* messages_dock_ = nullptr;

@@ -1,0 +1,51 @@
+#include "app/gui/fitting/fit_export.h"
+
+// The CLI's result meshes, linked from its sources (see fit_job.cpp).
+#include "app/cli/fit_outputs.h"
+#include "app/cli/template_loading.h"
+#include "io/file_error.h"
+#include "io/fit_case/fit_report.h"
+#include "io/mesh/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace pf {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+}  // namespace
+
+std::vector<std::string> result_surface_extensions() { return {".stl", ".obj", ".ply", ".vtp"}; }
+
+std::vector<std::string> result_tet_extensions() { return {".vtu", ".veg", ".node"}; }
+
+void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result) {
+  const std::string ext = lower_extension(path);
+  const bool surface = contains(result_surface_extensions(), ext);
+  if (!surface && !contains(result_tet_extensions(), ext)) {
+    throw FileError(path, "cannot export a result as '" + ext +
+                              "': use .stl, .obj, .ply, .vtp (surface) or .vtu, .veg, .node "
+                              "(tets)");
+  }
+  const Mesh tets = cli::result_tet_mesh(input.tet_mesh, result);
+  write_mesh(path, surface ? cli::template_surface(input.tet_mesh, tets.vertices) : tets);
+}
+
+void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,
+                       const FitResult& result, double seconds) {
+  write_fit_report(path, FitRun{fit_case, input, result, seconds, nullptr});
+}
+
+}  // namespace pf

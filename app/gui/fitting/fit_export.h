@@ -1,0 +1,26 @@
+#pragma once
+// Exports of a fit's result in the scan's LPS mm, through io/mesh and the CLI's writers: the
+// surface (.stl .obj .ply .vtp: the template surface's vertices and faces, moved), the tets
+// (.vtu with the cell arrays s, principal_stretches and stretch_ratio; .veg; .node/.ele) and
+// report.json.
+#include "core/plastic_fit.h"
+#include "io/fit_case/fit_case.h"
+
+#include <string>
+#include <vector>
+
+namespace pf {
+
+// File dialog filters, e.g. "*.stl *.obj *.ply *.vtp".
+std::vector<std::string> result_surface_extensions();
+std::vector<std::string> result_tet_extensions();
+
+// By the extension: a surface or a tet mesh. Throws pf::FileError naming `path` for another
+// extension or a failed write.
+void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result);
+
+// report.json as `plasticfit-cli fit` writes it. Throws pf::FileError naming `path`.
+void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,
+                       const FitResult& result, double seconds);
+
+}  // namespace pf

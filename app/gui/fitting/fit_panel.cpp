@@ -1,0 +1,112 @@
+#include "app/gui/fitting/fit_panel.h"
+
+#include "app/gui/fitting/fit_settings_form.h"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace pf {
+
+QString marker_error_summary(const MarkerErrors& e) {
+  const auto summary = [&](const char* kind, const std::vector<double>& errors) {
+    return QString("%1 mean %2 max %3 mm")
+        .arg(kind)
+        .arg(e.mean(errors), 0, 'g', 3)
+        .arg(e.max(errors), 0, 'g', 3);
+  };
+  if (!e.icp.empty()) return summary("ICP", e.icp);
+  if (!e.landmarks.empty()) return summary("landmarks", e.landmarks);
+  if (!e.attachments.empty()) return summary("attachments", e.attachments);
+  return {};
+}
+
+FitPanel::FitPanel(QWidget* parent)
+    : QWidget(parent),
+      job_(new QLabel("No fit case open (File > Open fit case...)", this)),
+      run_(new QPushButton("Run fit", this)),
+      cancel_(new QPushButton("Cancel", this)),
+      progress_(new QProgressBar(this)),
+      status_(new QLabel(this)),
+      settings_(new FitSettingsForm(this)) {
+  setObjectName("fit_panel");
+  job_->setWordWrap(true);
+  run_->setObjectName("run_fit");
+  cancel_->setObjectName("cancel_fit");
+  progress_->setObjectName("fit_progress");
+  status_->setObjectName("fit_status");
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  run_->setEnabled(false);
+  cancel_->setEnabled(false);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  connect(run_, &QPushButton::clicked, this, &FitPanel::runRequested);
+  connect(cancel_, &QPushButton::clicked, this, &FitPanel::cancelRequested);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  auto* settings_box = new QGroupBox("Settings", this);
+  auto* settings_layout = new QVBoxLayout(settings_box);
+  settings_layout->addWidget(settings_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(job_);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(status_);
+  layout->addWidget(settings_box);
+  layout->addStretch();
+}
+
+QString FitPanel::statusText() const { return status_->text(); }
+
+void FitPanel::setJobName(const QString& name) {
+  job_->setText(name.isEmpty() ? "No fit case open (File > Open fit case...)" : name);
+  run_->setEnabled(!name.isEmpty() && !cancel_->isEnabled());
+}
+
+void FitPanel::setRunning(bool running) {
+  run_->setEnabled(!running);
+  cancel_->setEnabled(running);
+  settings_->setEnabled(!running);
+  if (running) {
+    progress_->setRange(0, 0);  // busy until the first iteration tells the scale
+    status_->setText("Starting the fit...");
+  }
+}
+
+void FitPanel::showIteration(const FitIteration& iteration, int done, int max_iterations) {
+  progress_->setRange(0, std::max(1, max_iterations));
+  progress_->setValue(std::min(done, max_iterations));
+  status_->setText(QString("%1, iteration %2\nobjective %3\n%4")
+                       .arg(QString::fromStdString(iteration.stage))
+                       .arg(iteration.iteration)
+                       .arg(iteration.objective, 0, 'g', 4)
+                       .arg(marker_error_summary(iteration.errors)));
+}
+
+void FitPanel::showOutcome(const FitResult& result, double seconds) {
+  progress_->setRange(0, 1);
+  progress_->setValue(1);
+  const QString state = result.cancelled  ? "Cancelled: best shape kept"
+                        : result.diverged ? "Diverged: best shape kept"
+                                          : "Finished";
+  status_->setText(QString("%1 (%2) after %3 iterations, %4 s\n%5")
+                       .arg(state)
+                       .arg(QString::fromStdString(result.stop_reason))
+                       .arg(result.log.size())
+                       .arg(seconds, 0, 'f', 1)
+                       .arg(marker_error_summary(result.after)));
+}
+
+void FitPanel::showFailure(const QString& message) {
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  status_->setText("The fit did not start: " + message);
+}
+
+}  // namespace pf

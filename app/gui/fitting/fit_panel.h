@@ -1,0 +1,53 @@
+#pragma once
+// The fit dock's controls: Run and Cancel, the progress (stage, iteration, objective, marker
+// errors) and the settings of the next run.
+#include "core/plastic_fit.h"
+
+#include <QString>
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace pf {
+
+class FitSettingsForm;
+
+class FitPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit FitPanel(QWidget* parent = nullptr);
+
+  FitSettingsForm* settingsForm() const { return settings_; }
+  QPushButton* runButton() const { return run_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QString statusText() const;
+
+  // What is loaded ("" disables Run).
+  void setJobName(const QString& name);
+  void setRunning(bool running);
+  // One iteration of a fit of at most `max_iterations` iterations in all stages.
+  void showIteration(const FitIteration& iteration, int done, int max_iterations);
+  void showOutcome(const FitResult& result, double seconds);
+  void showFailure(const QString& message);
+
+ signals:
+  void runRequested();
+  void cancelRequested();
+
+ private:
+  QLabel* job_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  FitSettingsForm* settings_;
+};
+
+// "ICP mean 0.12 max 0.5 mm" for the kind of marker that decides the fit (ICP, else landmarks,
+// else attachments); empty without markers.
+QString marker_error_summary(const MarkerErrors& errors);
+
+}  // namespace pf

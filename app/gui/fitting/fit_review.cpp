@@ -1,0 +1,121 @@
+#include "app/gui/fitting/fit_review.h"
+
+#include "app/gui/fitting/fit_color_fields.h"
+#include "core/plastic_strain.h"
+#include "core/principal_stretches.h"
+#include "viewers/viewer_scene.h"
+
+namespace pf {
+
+QString result_coloring_title(ResultColoring coloring) {
+  switch (coloring) {
+    case ResultColoring::Solid:
+      return {};
+    case ResultColoring::DistanceToTemplate:
+      return "Distance to template (mm)";
+    case ResultColoring::MaxPrincipalStretch:
+      return "Max principal stretch";
+    case ResultColoring::StretchRatio:
+      return "Stretch ratio (max/min)";
+  }
+  return {};
+}
+
+FitReview::FitReview(ViewerScene* scene, QObject* parent) : QObject(parent), scene_(scene) {}
+
+int FitReview::indexOf(const vtkPolyData* surface) const {
+  if (!surface) return -1;
+  for (int m = 0; m < scene_->meshCount(); ++m)
+    if (scene_->meshSurface(m) == surface) return m;
+  return -1;
+}
+
+int FitReview::templateIndex() const { return indexOf(template_surface_); }
+
+int FitReview::resultIndex() const { return indexOf(result_surface_); }
+
+void FitReview::showTemplate(const Mesh& tet_mesh, const QString& name) {
+  // The result first: removing the template would move it down one index.
+  for (const vtkPolyData* surface : {result_surface_, template_surface_}) {
+    const int index = indexOf(surface);
+    if (index >= 0) scene_->removeMesh(index);
+  }
+  tet_mesh_ = tet_mesh;
+  shape_ = tet_mesh.vertices;
+  s_.resize(0);
+  const int template_index = scene_->addMesh(tet_mesh, name + " (template)");
+  template_surface_ = scene_->meshSurface(template_index);
+  scene_->setMeshColor(template_index, template_color_);
+  scene_->setMeshVisible(template_index, template_visible_);
+  const int result_index = scene_->addMesh(tet_mesh, name + " (result)");
+  result_surface_ = scene_->meshSurface(result_index);
+  scene_->setMeshColor(result_index, result_color_);
+  scene_->setMeshVisible(result_index, result_visible_);
+  updateColoring();
+}
+
+void FitReview::showShape(const Vertices& shape) {
+  const int index = resultIndex();
+  if (index < 0 || shape.rows() != tet_mesh_.vertices.rows()) return;
+  shape_ = shape;
+  scene_->setMeshVertices(index, shape_);
+  if (coloring_ == ResultColoring::DistanceToTemplate) updateColoring();
+}
+
+void FitReview::showResult(const FitResult& result) {
+  s_ = result.s;
+  const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
+  showShape(shape);
+  updateColoring();
+}
+
+void FitReview::setColoring(ResultColoring coloring) {
+  coloring_ = coloring;
+  updateColoring();
+}
+
+void FitReview::updateColoring() {
+  const int index = resultIndex();
+  if (index < 0) return;
+  const QString title = result_coloring_title(coloring_);
+  if (coloring_ == ResultColoring::Solid) {
+    scene_->setMeshColoring(index, {});
+    return;
+  }
+  if (coloring_ == ResultColoring::DistanceToTemplate) {
+    scene_->setMeshColoring(
+        index, mesh_coloring(title, distance_to_template_surface(tet_mesh_, shape_), false));
+    return;
+  }
+  // Before a fit the template is unstretched.
+  const Eigen::VectorXd s =
+      s_.size() > 0 ? s_ : identity_plastic_strains(static_cast<int>(tet_mesh_.tets.rows()));
+  const PrincipalStretches stretches = principal_stretches(s);
+  const Eigen::VectorXd per_tet = coloring_ == ResultColoring::MaxPrincipalStretch
+                                      ? Eigen::VectorXd(stretches.col(0))
+                                      : stretch_ratios(stretches);
+  scene_->setMeshColoring(index,
+                          mesh_coloring(title, per_boundary_triangle(tet_mesh_, per_tet), true));
+}
+
+void FitReview::setTemplateVisible(bool visible) {
+  template_visible_ = visible;
+  if (templateIndex() >= 0) scene_->setMeshVisible(templateIndex(), visible);
+}
+
+void FitReview::setResultVisible(bool visible) {
+  result_visible_ = visible;
+  if (resultIndex() >= 0) scene_->setMeshVisible(resultIndex(), visible);
+}
+
+void FitReview::setTemplateColor(const QColor& color) {
+  template_color_ = color;
+  if (templateIndex() >= 0) scene_->setMeshColor(templateIndex(), color);
+}
+
+void FitReview::setResultColor(const QColor& color) {
+  result_color_ = color;
+  if (resultIndex() >= 0) scene_->setMeshColor(resultIndex(), color);
+}
+
+}  // namespace pf

@@ -1,0 +1,266 @@
+#include "app/gui/fitting/fitting_ui.h"
+
+#include "app/gui/fitting/fit_export.h"
+#include "app/gui/fitting/fit_panel.h"
+#include "app/gui/fitting/fit_plots.h"
+#include "app/gui/fitting/fit_review.h"
+#include "app/gui/fitting/fit_runner.h"
+#include "app/gui/fitting/fit_settings_form.h"
+#include "app/gui/fitting/overlay_controls.h"
+#include "core/fit_defaults.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGroupBox>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include <exception>
+#include <sstream>
+
+namespace pf {
+namespace {
+
+// The stages a fit may run: uniform s, attachments, + landmarks, + ICP markers.
+constexpr int kMaxStages = 4;
+
+QString dialog_filter(const QString& name, const std::vector<std::string>& extensions) {
+  QStringList patterns;
+  for (const std::string& ext : extensions) patterns << "*" + QString::fromStdString(ext);
+  return QString("%1 (%2)").arg(name, patterns.join(' '));
+}
+
+}  // namespace
+
+FittingUi::FittingUi(QMainWindow* window, ViewerScene* scene, QMenu* file_menu)
+    : QObject(window),
+      window_(window),
+      scene_(scene),
+      runner_(new FitRunner(this)),
+      review_(new FitReview(scene, this)) {
+  createDocks();
+  createMenus(file_menu);
+  connectRunner();
+  updateActions();
+}
+
+FittingUi::~FittingUi() = default;
+
+void FittingUi::createDocks() {
+  panel_ = new FitPanel;
+  overlays_ = new OverlayControls(review_);
+  auto* display = new QGroupBox("Display");
+  auto* display_layout = new QVBoxLayout(display);
+  display_layout->addWidget(overlays_);
+  auto* contents = new QWidget;
+  auto* layout = new QVBoxLayout(contents);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(panel_);
+  layout->addWidget(display);
+  layout->addStretch();
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setWidget(contents);
+  fit_dock_ = new QDockWidget("Fit", window_);
+  fit_dock_->setObjectName("fit_dock");
+  fit_dock_->setWidget(scroll);
+  window_->addDockWidget(Qt::RightDockWidgetArea, fit_dock_);
+
+  plots_ = new FitPlots;
+  plots_dock_ = new QDockWidget("Fit plots", window_);
+  plots_dock_->setObjectName("fit_plots_dock");
+  plots_dock_->setWidget(plots_);
+  // Below the views, where three plots side by side have room.
+  window_->addDockWidget(Qt::BottomDockWidgetArea, plots_dock_);
+  window_->resizeDocks({plots_dock_}, {230}, Qt::Vertical);
+
+  connect(panel_, &FitPanel::runRequested, this, &FittingUi::runFit);
+  connect(panel_, &FitPanel::cancelRequested, this, &FittingUi::cancelFit);
+}
+
+void FittingUi::createMenus(QMenu* file_menu) {
+  file_menu->addAction("Open fit &case folder...", this, &FittingUi::chooseCaseFolder);
+  file_menu->addAction("Open fit case &file (JSON)...", this, &FittingUi::chooseCaseFile);
+  export_menu_ = file_menu->addMenu("E&xport fit result");
+  export_menu_->addAction("Result &surface (STL, OBJ, PLY, VTP)...", this, [this] {
+    chooseExport("Export the result surface",
+                 dialog_filter("Surfaces", result_surface_extensions()), false);
+  });
+  export_menu_->addAction("Result &tets (VTU, VEG, NODE/ELE)...", this, [this] {
+    chooseExport("Export the result tets", dialog_filter("Tet meshes", result_tet_extensions()),
+                 false);
+  });
+  export_menu_->addAction("&Report (report.json)...", this,
+                          [this] { chooseExport("Export the fit report", "JSON (*.json)", true); });
+
+  QMenu* fit = window_->menuBar()->addMenu("F&it");
+  run_action_ = fit->addAction("&Run fit", this, &FittingUi::runFit, QKeySequence("Ctrl+R"));
+  cancel_action_ =
+      fit->addAction("&Cancel fit", this, &FittingUi::cancelFit, QKeySequence("Ctrl+Shift+R"));
+  fit->addSeparator();
+  fit->addAction(fit_dock_->toggleViewAction());
+  fit->addAction(plots_dock_->toggleViewAction());
+}
+
+void FittingUi::connectRunner() {
+  connect(runner_, &FitRunner::started, this, [this] {
+    iterations_done_ = 0;
+    panel_->setRunning(true);
+    updateActions();
+  });
+  connect(runner_, &FitRunner::progressed, this,
+          [this](const FitIteration& iteration, const Vertices& shape) {
+            review_->showShape(shape);
+            panel_->showIteration(iteration, ++iterations_done_,
+                                  kMaxStages * runner_->settings().max_iterations_per_stage);
+            plots_->addIteration(iteration);
+          });
+  connect(runner_, &FitRunner::finished, this, [this] {
+    const FitResult& result = runner_->result();
+    review_->showResult(result);
+    panel_->setRunning(false);
+    panel_->showOutcome(result, runner_->seconds());
+    plots_->showResult(runner_->input()->tet_mesh, result);
+    window_->statusBar()->showMessage(panel_->statusText().section('\n', 0, 0));
+    updateActions();
+  });
+  connect(runner_, &FitRunner::failed, this, [this](const QString& message) {
+    panel_->setRunning(false);
+    panel_->showFailure(message);
+    updateActions();
+    reportError("The fit did not start.\n" + message);
+  });
+}
+
+void FittingUi::updateActions() {
+  const bool running = runner_->isRunning();
+  run_action_->setEnabled(job_ && !running);
+  cancel_action_->setEnabled(running);
+  export_menu_->setEnabled(runner_->hasResult() && !running);
+  panel_->runButton()->setEnabled(job_ && !running);
+}
+
+bool FittingUi::openFitCase(const QString& path) {
+  if (runner_->isRunning()) {
+    reportError("A fit is running: cancel it before opening another case.");
+    return false;
+  }
+  window_->statusBar()->showMessage(QString("Reading the fit case %1...").arg(path));
+  std::ostringstream notes;
+  try {
+    if (!setJob(load_fit_job(path.toStdString(), notes))) return false;
+  } catch (const std::exception& error) {
+    reportError(
+        QString("Could not open the fit case.\n%1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+  const QString note = QString::fromStdString(notes.str()).trimmed();
+  window_->statusBar()->showMessage(note.isEmpty() ? QString("Opened the fit case %1").arg(path)
+                                                   : note);
+  return true;
+}
+
+bool FittingUi::setJob(FitJob job) {
+  if (runner_->isRunning() || !job.input) return false;
+  job_ = std::make_unique<FitJob>(std::move(job));
+  const FitInput& input = *job_->input;
+  const Mesh& tets = input.tet_mesh;
+  const QString name = QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName();
+  review_->showTemplate(tets, name);
+  panel_->settingsForm()->setSettings(
+      job_->fit_case.settings,
+      resolve_fit_weights(job_->fit_case.settings, bounding_box_diagonal(tets.vertices),
+                          static_cast<int>(tets.tets.rows())));
+  panel_->setJobName(QString("%1: %2 tets, %3 landmarks, %4 ICP markers, %5 attachments")
+                         .arg(name)
+                         .arg(tets.tets.rows())
+                         .arg(input.landmarks.size())
+                         .arg(input.icp_targets.size())
+                         .arg(input.attachments.size()));
+  plots_->startFit(tets);
+  updateActions();
+  return true;
+}
+
+bool FittingUi::runFit() {
+  if (!job_ || runner_->isRunning()) return false;
+  review_->showShape(job_->input->tet_mesh.vertices);
+  plots_->startFit(job_->input->tet_mesh);
+  if (!runner_->start(job_->input, panel_->settingsForm()->settings())) return false;
+  fitted_case_ = std::make_unique<FitCase>(job_->fit_case);
+  fitted_case_->settings = runner_->settings();
+  return true;
+}
+
+void FittingUi::cancelFit() {
+  if (!runner_->isRunning()) return;
+  runner_->cancel();
+  window_->statusBar()->showMessage("Cancelling the fit at its next safe point...");
+}
+
+bool FittingUi::exportResult(const QString& path) {
+  if (!runner_->hasResult() || runner_->isRunning()) {
+    reportError("No fit result to export yet: run a fit first.");
+    return false;
+  }
+  try {
+    export_fit_result(path.toStdString(), *runner_->input(), runner_->result());
+  } catch (const std::exception& error) {
+    reportError(QString("Could not export the result.\n%1").arg(error.what()));
+    return false;
+  }
+  window_->statusBar()->showMessage(QString("Exported the result to %1 (LPS mm)").arg(path));
+  return true;
+}
+
+bool FittingUi::exportReport(const QString& path) {
+  if (!runner_->hasResult() || runner_->isRunning()) {
+    reportError("No fit result to report yet: run a fit first.");
+    return false;
+  }
+  try {
+    export_fit_report(path.toStdString(), *fitted_case_, *runner_->input(), runner_->result(),
+                      runner_->seconds());
+  } catch (const std::exception& error) {
+    reportError(QString("Could not write the report.\n%1").arg(error.what()));
+    return false;
+  }
+  window_->statusBar()->showMessage(QString("Wrote the fit report %1").arg(path));
+  return true;
+}
+
+void FittingUi::chooseCaseFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(window_, "Open fit case folder");
+  if (!folder.isEmpty()) openFitCase(folder);
+}
+
+void FittingUi::chooseCaseFile() {
+  const QString file =
+      QFileDialog::getOpenFileName(window_, "Open fit case file", {}, "Fit cases (*.json)");
+  if (!file.isEmpty()) openFitCase(file);
+}
+
+void FittingUi::chooseExport(const QString& title, const QString& filter, bool report) {
+  const QString path = QFileDialog::getSaveFileName(window_, title, {}, filter);
+  if (path.isEmpty()) return;
+  report ? exportReport(path) : exportResult(path);
+}
+
+void FittingUi::reportError(const QString& text) {
+  last_error_ = text;
+  window_->statusBar()->showMessage(text.section('\n', 0, 0));
+  // Window-modal and non-blocking, like the main window's errors.
+  auto* box = new QMessageBox(QMessageBox::Critical, "PlasticFit", text, QMessageBox::Ok, window_);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+}  // namespace pf

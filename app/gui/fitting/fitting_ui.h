@@ -1,0 +1,81 @@
+#pragma once
+// The app's fitting and reviewing: File > Open fit case... and File > Export, the Fit menu, the
+// Fit dock (run, cancel, progress, settings, overlays) and the Fit plots dock, all driving one
+// FitRunner. MainWindow creates it once; anything else that builds a FitJob (the marker model)
+// hands it to setJob().
+#include "app/gui/fitting/fit_job.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+
+namespace pf {
+
+class FitPanel;
+class FitPlots;
+class FitReview;
+class FitRunner;
+class OverlayControls;
+class ViewerScene;
+
+class FittingUi : public QObject {
+  Q_OBJECT
+
+ public:
+  // Adds its actions to `file_menu` and its menu and docks to `window`.
+  FittingUi(QMainWindow* window, ViewerScene* scene, QMenu* file_menu);
+  ~FittingUi() override;
+
+  // Each returns false after telling the user why (a message naming the file).
+  bool openFitCase(const QString& path);
+  // Shows the job's template and settings, ready to run; false while a fit runs.
+  bool setJob(FitJob job);
+  bool runFit();
+  void cancelFit();
+  // The last fit's result: a surface or tets by the extension, or report.json.
+  bool exportResult(const QString& path);
+  bool exportReport(const QString& path);
+
+  const FitJob* job() const { return job_ ? job_.get() : nullptr; }
+  FitRunner* runner() const { return runner_; }
+  FitReview* review() const { return review_; }
+  FitPanel* panel() const { return panel_; }
+  OverlayControls* overlays() const { return overlays_; }
+  FitPlots* plots() const { return plots_; }
+  QString lastError() const { return last_error_; }
+
+ private:
+  void createMenus(QMenu* file_menu);
+  void createDocks();
+  void connectRunner();
+  void chooseCaseFolder();
+  void chooseCaseFile();
+  void chooseExport(const QString& title, const QString& filter, bool report);
+  void updateActions();
+  void reportError(const QString& text);
+
+  QMainWindow* window_;
+  ViewerScene* scene_;
+  FitRunner* runner_;
+  FitReview* review_;
+  FitPanel* panel_ = nullptr;
+  OverlayControls* overlays_ = nullptr;
+  FitPlots* plots_ = nullptr;
+  QDockWidget* fit_dock_ = nullptr;
+  QDockWidget* plots_dock_ = nullptr;
+  QAction* run_action_ = nullptr;
+  QAction* cancel_action_ = nullptr;
+  QMenu* export_menu_ = nullptr;
+  std::unique_ptr<FitJob> job_;
+  std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
+  int iterations_done_ = 0;
+  QString last_error_;
+};
+
+}  // namespace pf

@@ -1,0 +1,14 @@
+# Qt Test of fitting and reviewing in the app, under Xvfb: a fit run from the panel while the
+# slices scroll, cancel keeping the best shape, the overlays and colourings, every export
+# re-read, and the app's fit equal to plasticfit-cli's on the same case.
+add_executable(test_gui_fitting test_gui_fitting.cpp ${PROJECT_SOURCE_DIR}/tests/gui/gui_test_scene.cpp)
+set_target_properties(test_gui_fitting PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_gui_fitting PRIVATE
+  PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}")
+target_link_libraries(test_gui_fitting PRIVATE pf_gui_app pf_gui_fitting pf_io_mesh pf_io_markers
+  pf_test_support nlohmann_json::nlohmann_json Qt5::Test ${VTK_LIBRARIES} pf_warnings)
+vtk_module_autoinit(TARGETS test_gui_fitting MODULES ${VTK_LIBRARIES})
+add_test(NAME gui_fitting
+  COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_fitting>)
+set_tests_properties(gui_fitting PROPERTIES TIMEOUT 300 LABELS gui)
