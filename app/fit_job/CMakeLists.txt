@@ -2,6 +2,7 @@
 # loading (surface -> tets), marker embedding, plastic-strain input, the output folder and the
 # result files with the report.
 add_library(pf_fit_job STATIC
+  fit_input_loading.cpp
   fit_outputs.cpp
   marker_embedding.cpp
   output_folder.cpp

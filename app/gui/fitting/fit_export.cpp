@@ -1,8 +1,7 @@
 #include "app/gui/fitting/fit_export.h"
 
-// The CLI's result meshes, linked from its sources (see fit_job.cpp).
-#include "app/cli/fit_outputs.h"
-#include "app/cli/template_loading.h"
+#include "app/fit_job/fit_outputs.h"
+#include "app/fit_job/template_loading.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"
 #include "io/mesh/mesh_io.h"
@@ -39,8 +38,8 @@ void export_fit_result(const std::string& path, const FitInput& input, const Fit
                               "': use .stl, .obj, .ply, .vtp (surface) or .vtu, .veg, .node "
                               "(tets)");
   }
-  const Mesh tets = cli::result_tet_mesh(input.tet_mesh, result);
-  write_mesh(path, surface ? cli::template_surface(input.tet_mesh, tets.vertices) : tets);
+  const Mesh tets = result_tet_mesh(input.tet_mesh, result);
+  write_mesh(path, surface ? template_surface(input.tet_mesh, tets.vertices) : tets);
 }
 
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,

@@ -22,4 +22,7 @@ struct FitJob {
 // std::runtime_error naming the file, as the CLI reports it.
 FitJob load_fit_job(const std::string& case_path, std::ostream& notes);
 
+// The same for a case built elsewhere (a project's organ, the marker model's markers).
+FitJob load_fit_job(FitCase fit_case, std::ostream& notes);
+
 }  // namespace pf
