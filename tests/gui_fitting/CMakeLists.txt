@@ -12,3 +12,8 @@ vtk_module_autoinit(TARGETS test_gui_fitting MODULES ${VTK_LIBRARIES})
 add_test(NAME gui_fitting
   COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_fitting>)
 set_tests_properties(gui_fitting PROPERTIES TIMEOUT 300 LABELS gui)
+
+pf_add_gtest(test_fit_figures
+  SOURCES test_fit_figures.cpp
+  LIBS pf_gui_fitting pf_core
+  LABELS gui)

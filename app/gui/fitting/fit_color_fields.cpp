@@ -3,6 +3,8 @@
 #include "core/surface_closest_point.h"
 #include "core/tet_boundary.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -11,9 +13,14 @@ namespace pf {
 Eigen::VectorXd distance_to_template_surface(const Mesh& tet_mesh, const Vertices& result) {
   SurfaceClosestPoints closest(tet_mesh);
   closest.update(as_position_vector(tet_mesh.vertices));
-  Eigen::VectorXd distances(result.rows());
-  for (Eigen::Index v = 0; v < result.rows(); ++v)
-    distances[v] = closest.closest(result.row(v).transpose()).distance;
+  Eigen::VectorXd distances =
+      Eigen::VectorXd::Constant(result.rows(), std::numeric_limits<double>::quiet_NaN());
+  for (Eigen::Index t = 0; t < tet_mesh.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const int v = tet_mesh.triangles(t, c);
+      if (std::isnan(distances[v]))
+        distances[v] = closest.closest(result.row(v).transpose()).distance;
+    }
   return distances;
 }
 

@@ -8,7 +8,8 @@
 namespace pf {
 
 // Per vertex of `result` (the tet mesh's vertices moved), its distance in mm to the template's
-// boundary surface (tet_mesh.triangles at tet_mesh.vertices).
+// boundary surface (tet_mesh.triangles at tet_mesh.vertices); NaN for the interior vertices,
+// which no surface shows (and which would widen the colour range).
 Eigen::VectorXd distance_to_template_surface(const Mesh& tet_mesh, const Vertices& result);
 
 // Per boundary triangle of `tet_mesh` (its rows of triangles), the value of the tet it bounds.
