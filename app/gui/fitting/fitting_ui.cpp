@@ -78,9 +78,9 @@ void FittingUi::createDocks() {
   plots_dock_ = new QDockWidget("Fit plots", window_);
   plots_dock_->setObjectName("fit_plots_dock");
   plots_dock_->setWidget(plots_);
-  // Below the views, where three plots side by side have room.
+  // Below the views, where three plots side by side have room; shown once a fit runs.
   window_->addDockWidget(Qt::BottomDockWidgetArea, plots_dock_);
-  window_->resizeDocks({plots_dock_}, {230}, Qt::Vertical);
+  plots_dock_->hide();
 
   connect(panel_, &FitPanel::runRequested, this, &FittingUi::runFit);
   connect(panel_, &FitPanel::cancelRequested, this, &FittingUi::cancelFit);
@@ -113,6 +113,10 @@ void FittingUi::createMenus(QMenu* file_menu) {
 void FittingUi::connectRunner() {
   connect(runner_, &FitRunner::started, this, [this] {
     iterations_done_ = 0;
+    if (plots_dock_->isHidden()) {
+      plots_dock_->show();
+      window_->resizeDocks({plots_dock_}, {230}, Qt::Vertical);
+    }
     panel_->setRunning(true);
     updateActions();
   });
