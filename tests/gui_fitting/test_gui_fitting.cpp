@@ -312,6 +312,10 @@ class GuiFittingTest : public QObject {
 
     QVERIFY(!fitting()->exportResult(output_dir + "/export/result.xyz"));
     QVERIFY2(fitting()->lastError().contains("result.xyz"), qPrintable(fitting()->lastError()));
+    // Another case opened: nothing to export until it is fitted.
+    QVERIFY(fitting()->openFitCase(fine_case_));
+    QVERIFY(!fitting()->exportResult(output_dir + "/export/not_fitted.obj"));
+    QVERIFY(!QFile::exists(output_dir + "/export/not_fitted.obj"));
   }
 
   void the_apps_fit_equals_the_clis() {

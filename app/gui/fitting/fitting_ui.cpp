@@ -129,6 +129,7 @@ void FittingUi::connectRunner() {
           });
   connect(runner_, &FitRunner::finished, this, [this] {
     const FitResult& result = runner_->result();
+    job_fitted_ = true;
     review_->showResult(result);
     panel_->setRunning(false);
     panel_->showOutcome(result, runner_->seconds());
@@ -148,7 +149,7 @@ void FittingUi::updateActions() {
   const bool running = runner_->isRunning();
   run_action_->setEnabled(job_ && !running);
   cancel_action_->setEnabled(running);
-  export_menu_->setEnabled(runner_->hasResult() && !running);
+  export_menu_->setEnabled(job_fitted_ && !running);
   panel_->runButton()->setEnabled(job_ && !running);
 }
 
@@ -175,6 +176,7 @@ bool FittingUi::openFitCase(const QString& path) {
 bool FittingUi::setJob(FitJob job) {
   if (runner_->isRunning() || !job.input) return false;
   job_ = std::make_unique<FitJob>(std::move(job));
+  job_fitted_ = false;
   const FitInput& input = *job_->input;
   const Mesh& tets = input.tet_mesh;
   const QString name = QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName();
@@ -211,7 +213,7 @@ void FittingUi::cancelFit() {
 }
 
 bool FittingUi::exportResult(const QString& path) {
-  if (!runner_->hasResult() || runner_->isRunning()) {
+  if (!job_fitted_ || runner_->isRunning()) {
     reportError("No fit result to export yet: run a fit first.");
     return false;
   }
@@ -226,7 +228,7 @@ bool FittingUi::exportResult(const QString& path) {
 }
 
 bool FittingUi::exportReport(const QString& path) {
-  if (!runner_->hasResult() || runner_->isRunning()) {
+  if (!job_fitted_ || runner_->isRunning()) {
     reportError("No fit result to report yet: run a fit first.");
     return false;
   }

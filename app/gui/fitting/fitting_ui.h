@@ -74,6 +74,7 @@ class FittingUi : public QObject {
   QMenu* export_menu_ = nullptr;
   std::unique_ptr<FitJob> job_;
   std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
+  bool job_fitted_ = false;               // the runner's result is a fit of the current job
   int iterations_done_ = 0;
   QString last_error_;
 };
