@@ -95,9 +95,11 @@ void FitPanel::showOutcome(const FitResult& result, double seconds) {
   const QString state = result.cancelled  ? "Cancelled: best shape kept"
                         : result.diverged ? "Diverged: best shape kept"
                                           : "Finished";
-  status_->setText(QString("%1 (%2) after %3 iterations, %4 s\n%5")
+  const QString reason =
+      result.cancelled ? QString() : QString(" (%1)").arg(result.stop_reason.c_str());
+  status_->setText(QString("%1%2 after %3 iterations, %4 s\n%5")
                        .arg(state)
-                       .arg(QString::fromStdString(result.stop_reason))
+                       .arg(reason)
                        .arg(result.log.size())
                        .arg(seconds, 0, 'f', 1)
                        .arg(marker_error_summary(result.after)));

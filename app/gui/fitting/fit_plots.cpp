@@ -68,6 +68,7 @@ PlotData convergence_plot(const std::vector<FitIteration>& log) {
   data.x_label = "iteration";
   data.y_label = "objective / stage start";
   data.log_y = true;
+  data.integer_x = true;
   std::map<std::string, std::size_t> stage_series;
   double stage_start = 1.0;
   for (std::size_t i = 0; i < log.size(); ++i) {

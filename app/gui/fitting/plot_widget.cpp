@@ -11,8 +11,8 @@ namespace pf {
 namespace {
 
 // About `count` round tick values (1, 2 or 5 times a power of ten apart) covering [low, high].
-std::vector<double> ticks(double low, double high, int count) {
-  const double raw = (high - low) / std::max(1, count);
+std::vector<double> ticks(double low, double high, int count, bool integers = false) {
+  const double raw = std::max(integers ? 1.0 : 0.0, (high - low) / std::max(1, count));
   if (!(raw > 0)) return {low};
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
   const double step = raw / power < 1.5 ? power : raw / power < 3.5 ? 2 * power : 5 * power;
@@ -105,7 +105,7 @@ void PlotWidget::paintEvent(QPaintEvent*) {
     painter.drawLine(QPointF(area.left(), py(t)), QPointF(area.right(), py(t)));
   painter.setPen(Qt::black);
   painter.drawRect(area);
-  for (const double t : ticks(xs.low, xs.high, 5)) {
+  for (const double t : ticks(xs.low, xs.high, 5, data_.integer_x)) {
     painter.drawLine(QPointF(px(t), area.bottom()), QPointF(px(t), area.bottom() + 3));
     painter.drawText(QRectF(px(t) - 40, area.bottom() + 3, 80, line), Qt::AlignHCenter,
                      QString::number(t, 'g', 3));

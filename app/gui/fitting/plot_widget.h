@@ -20,6 +20,7 @@ struct PlotData {
   bool histogram = false;  // bars of width bin_width around each x
   double bin_width = 1.0;
   bool log_y = false;
+  bool integer_x = false;  // x ticks on whole numbers only (iterations)
   std::vector<PlotSeries> series;
 };
 
