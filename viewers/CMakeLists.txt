@@ -11,6 +11,7 @@ target_link_libraries(pf_viewer_geometry PUBLIC pf_core PRIVATE pf_warnings)
 add_library(pf_viewers STATIC
   cursor_crosshair.cpp
   four_up_view.cpp
+  marker_glyphs.cpp
   mesh_coloring.cpp
   mesh_contour.cpp
   mesh_to_vtk.cpp
@@ -19,6 +20,7 @@ add_library(pf_viewers STATIC
   slice_view.cpp
   slice_view_events.cpp
   surface_actor.cpp
+  surface_picker.cpp
   view_labels.cpp
   viewer_scene.cpp
   volume_to_vtk.cpp

@@ -12,6 +12,7 @@ add_executable(plasticfit-cli
   sigint_cancel.cpp
   info_command.cpp
   mesh_command.cpp
+  separate_command.cpp
   simulate_command.cpp
   surface_command.cpp
 )

@@ -7,7 +7,19 @@ add_library(pf_gui_app STATIC
   file_kinds.cpp
   file_opening.cpp
   main_window.cpp
+  marking/marker_display.cpp
+  marking/marker_document.cpp
+  marking/marker_files.cpp
+  marking/marker_list_dock.cpp
+  marking/marker_table_model.cpp
+  marking/marking_tools.cpp
+  marking/marking_workbench.cpp
+  marking/tool_cursors.cpp
   recent_files.cpp
+  session/marker_set_edit.cpp
+  session/project_session.cpp
+  session/simulated_mouse.cpp
+  session/test_script.cpp
 )
 set_target_properties(pf_gui_app PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_app PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,8 +29,8 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_gui_fitting pf_io_volume pf_io_mesh pf_io_common Qt5::Widgets
-  PRIVATE pf_warnings)
+  PUBLIC pf_viewers pf_gui_fitting pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
+  PRIVATE ${VTK_LIBRARIES} pf_warnings)
 
 add_executable(plasticfit main.cpp)
 set_target_properties(plasticfit PROPERTIES AUTOMOC ON)
