@@ -12,12 +12,14 @@ add_library(pf_viewers STATIC
   cursor_crosshair.cpp
   four_up_view.cpp
   marker_glyphs.cpp
+  mesh_coloring.cpp
   mesh_contour.cpp
   mesh_to_vtk.cpp
   render_widget.cpp
   slice_image.cpp
   slice_view.cpp
   slice_view_events.cpp
+  surface_actor.cpp
   surface_picker.cpp
   view_labels.cpp
   viewer_scene.cpp

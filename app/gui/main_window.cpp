@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/project_session.h"
@@ -101,6 +102,7 @@ void MainWindow::createMenus() {
   recent_menu_ = file->addMenu("&Recent files");
   updateRecentMenu();
   file->addAction("Open d&emo", this, &MainWindow::openDemo);
+  fitting_ = new FittingUi(this, scene_, file);
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 

@@ -13,6 +13,7 @@ class QDockWidget;
 
 namespace pf {
 
+class FittingUi;
 class FourUpView;
 class MarkingWorkbench;
 class ProjectSession;
@@ -27,6 +28,7 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene() const { return scene_; }
   FourUpView* views() const { return views_; }
+  FittingUi* fitting() const { return fitting_; }
   // Markers: the document (undo stack, markers for a fit), tools, list dock and marker files.
   MarkingWorkbench* marking() const { return marking_; }
   // The project file and the autosave journal.
@@ -67,6 +69,7 @@ class MainWindow : public QMainWindow {
 
   ViewerScene* scene_;
   FourUpView* views_;
+  FittingUi* fitting_ = nullptr;
   MarkingWorkbench* marking_ = nullptr;
   ProjectSession* session_ = nullptr;
   QMenu* file_menu_ = nullptr;
