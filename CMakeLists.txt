@@ -21,6 +21,18 @@ endif()
 
 option(PLASTICFIT_BUILD_GUI "Build the Qt application and the VTK viewers" ON)
 option(PLASTICFIT_BUILD_TESTS "Build the tests" ON)
+# Hardening builds (preset `sanitize`): everything with ASan+UBSan, and with PLASTICFIT_FUZZ the
+# libFuzzer targets of fuzz/ (clang only) with coverage instrumentation of our parsers (io/).
+option(PLASTICFIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PLASTICFIT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies PLASTICFIT_SANITIZE)" OFF)
+if(PLASTICFIT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PLASTICFIT_FUZZ needs clang (libFuzzer): configure with the `sanitize` preset")
+endif()
+if(PLASTICFIT_SANITIZE OR PLASTICFIT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Where tests find the real data shipped beside the project (../shared/data).
 set(PLASTICFIT_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real scans and files for tests")
@@ -65,7 +77,12 @@ endif()
 add_subdirectory(resources)
 add_subdirectory(packaging)
 
-if(PLASTICFIT_BUILD_TESTS)
+if(PLASTICFIT_BUILD_TESTS OR PLASTICFIT_FUZZ)
   enable_testing()
+endif()
+if(PLASTICFIT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(PLASTICFIT_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -66,7 +66,9 @@ Offenders find_offenders(const Vertices& vertices, const Triangles& triangles) {
   for (int v = 0; v < n_vertices; ++v) {
     if (valence[v] == 0) found.unused_vertices.insert(v);
   }
-  for (const auto& [edge, uses] : edges) {
+  for (const auto& edge_uses : edges) {
+    // Not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const auto& uses = edge_uses.second;
     auto mark_all = [&](std::set<int>& into) {
       for (const auto& use : uses) into.insert(use.first);
     };

@@ -25,7 +25,7 @@ file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
 list(SORT test_dirs)
 foreach(file ${test_dirs})
   get_filename_component(dir "${file}" DIRECTORY)
-  if(NOT dir STREQUAL "support")
+  if(NOT dir STREQUAL "support" AND (PLASTICFIT_BUILD_GUI OR NOT dir STREQUAL "gui"))
     add_subdirectory(${dir})
   endif()
 endforeach()

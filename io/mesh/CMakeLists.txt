@@ -1,5 +1,6 @@
 add_library(pf_io_mesh STATIC
   mesh_io.cpp
+  mesh_in_child.cpp
   mesh_format_checks.cpp
   text_lines.cpp
   obj_format.cpp

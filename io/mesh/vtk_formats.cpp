@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_formats.h"
+#include "io/mesh/mesh_in_child.h"
 #include "io/mesh/ply_structure.h"
 #include "io/mesh/vtk_mesh_conversion.h"
 #include "io/mesh/vtk_messages.h"
@@ -102,14 +103,17 @@ bool has_binary_ply_size(const std::string& file, Eigen::Index vertices, Eigen::
 }  // namespace
 
 Mesh read_ply(const std::string& path) {
+  // Our own check first gives the clear message; the child keeps VTK's crashes away.
   check_ply_structure(path);
-  VtkMessages messages;
-  auto reader = vtkSmartPointer<vtkPLYReader>::New();
-  messages.watch(*reader);
-  // Keep the file's vertices: VTK would split those with several per-face texture coordinates.
-  reader->SetDuplicatePointsForFaceTexture(false);
-  reader->SetFileName(path.c_str());
-  return read_with(*reader, messages, path);
+  return read_mesh_in_child(path, "VTK's PLY reader", [&] {
+    VtkMessages messages;
+    auto reader = vtkSmartPointer<vtkPLYReader>::New();
+    messages.watch(*reader);
+    // Keep the file's vertices: VTK would split those with several per-face texture coordinates.
+    reader->SetDuplicatePointsForFaceTexture(false);
+    reader->SetFileName(path.c_str());
+    return read_with(*reader, messages, path);
+  });
 }
 
 void write_ply(const std::string& path, const Mesh& mesh) {
@@ -142,24 +146,26 @@ void write_ply(const std::string& path, const Mesh& mesh) {
 }
 
 Mesh read_vtk_legacy(const std::string& path) {
-  VtkMessages messages;
-  auto polydata_reader = vtkSmartPointer<vtkPolyDataReader>::New();
-  messages.watch(*polydata_reader);
-  polydata_reader->SetFileName(path.c_str());
-  if (polydata_reader->IsFilePolyData()) {
-    read_all_attributes(*polydata_reader);
-    return read_with(*polydata_reader, messages, path);
-  }
-  auto grid_reader = vtkSmartPointer<vtkUnstructuredGridReader>::New();
-  messages.watch(*grid_reader);
-  grid_reader->SetFileName(path.c_str());
-  if (grid_reader->IsFileUnstructuredGrid()) {
-    read_all_attributes(*grid_reader);
-    return read_with(*grid_reader, messages, path);
-  }
-  throw FileError(path, messages.any() ? messages.first()
-                                       : "not a legacy VTK file with POLYDATA or "
-                                         "UNSTRUCTURED_GRID");
+  return read_mesh_in_child(path, "VTK's legacy reader", [&] {
+    VtkMessages messages;
+    auto polydata_reader = vtkSmartPointer<vtkPolyDataReader>::New();
+    messages.watch(*polydata_reader);
+    polydata_reader->SetFileName(path.c_str());
+    if (polydata_reader->IsFilePolyData()) {
+      read_all_attributes(*polydata_reader);
+      return read_with(*polydata_reader, messages, path);
+    }
+    auto grid_reader = vtkSmartPointer<vtkUnstructuredGridReader>::New();
+    messages.watch(*grid_reader);
+    grid_reader->SetFileName(path.c_str());
+    if (grid_reader->IsFileUnstructuredGrid()) {
+      read_all_attributes(*grid_reader);
+      return read_with(*grid_reader, messages, path);
+    }
+    throw FileError(path, messages.any() ? messages.first()
+                                         : "not a legacy VTK file with POLYDATA or "
+                                           "UNSTRUCTURED_GRID");
+  });
 }
 
 void write_vtk_legacy(const std::string& path, const Mesh& mesh) {
@@ -176,7 +182,10 @@ void write_vtk_legacy(const std::string& path, const Mesh& mesh) {
   }
 }
 
-Mesh read_vtp(const std::string& path) { return read_xml_file_with<vtkXMLPolyDataReader>(path); }
+Mesh read_vtp(const std::string& path) {
+  return read_mesh_in_child(path, "VTK's XML PolyData reader",
+                            [&] { return read_xml_file_with<vtkXMLPolyDataReader>(path); });
+}
 
 void write_vtp(const std::string& path, const Mesh& mesh) {
   surface_to_write(path, mesh);
@@ -187,7 +196,8 @@ void write_vtp(const std::string& path, const Mesh& mesh) {
 }
 
 Mesh read_vtu(const std::string& path) {
-  return read_xml_file_with<vtkXMLUnstructuredGridReader>(path);
+  return read_mesh_in_child(path, "VTK's XML UnstructuredGrid reader",
+                            [&] { return read_xml_file_with<vtkXMLUnstructuredGridReader>(path); });
 }
 
 void write_vtu(const std::string& path, const Mesh& mesh) {

@@ -3,6 +3,7 @@
 #include "io/volume/gdcm_warnings.h"
 #include "io/volume/itk_image_io.h"
 #include "io/volume/slice_stack.h"
+#include "io/volume/volume_in_child.h"
 #include "io/volume/volume_reader.h"
 
 #include <gdcmExplicitDataElement.h>
@@ -291,9 +292,11 @@ Volume read_slice_stack(const std::string& folder, const std::vector<std::string
 }  // namespace
 
 std::vector<DicomSeriesInfo> list_dicom_series(const std::string& folder) {
-  std::vector<DicomSeriesInfo> infos;
-  for (const FolderSeries& series : series_of_folder(folder)) infos.push_back(series.info);
-  return infos;
+  return list_series_in_child(folder, [&] {
+    std::vector<DicomSeriesInfo> infos;
+    for (const FolderSeries& series : series_of_folder(folder)) infos.push_back(series.info);
+    return infos;
+  });
 }
 
 Volume read_dicom_file(const std::string& path) {

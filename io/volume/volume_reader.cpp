@@ -4,6 +4,9 @@
 #include "io/volume/dicom_volume.h"
 #include "io/volume/itk_image_io.h"
 #include "io/volume/nifti_header.h"
+#include "io/volume/volume_in_child.h"
+
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cctype>
@@ -36,12 +39,13 @@ Volume read_nifti(const std::string& path) {
   const std::string pixel_type = nifti::pixel_type_name(header, path);
   nifti::Geometry geometry = nifti::choose_voxel_to_lps(header, path);
   nifti::check_voxel_data_complete(header, path);
-  Volume volume;
-  try {
-    volume = to_volume(itk_io::read_nifti(path));
-  } catch (const itk_io::ItkReadError& e) {
-    throw FileError(path, std::string("cannot read the NIfTI voxels: ") + e.what());
-  }
+  Volume volume = read_volume_in_child(path, "ITK's NIfTI reader", [&] {
+    try {
+      return to_volume(itk_io::read_nifti(path));
+    } catch (const itk_io::ItkReadError& e) {
+      throw FileError(path, std::string("cannot read the NIfTI voxels: ") + e.what());
+    }
+  });
   if (volume.size != size)
     throw FileError(path, "ITK read " + size_text(volume.size) + " voxels where the header says " +
                               size_text(size));
@@ -64,16 +68,36 @@ Volume to_volume(itk_io::Image&& image) {
   return volume;
 }
 
-Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
+namespace {
+
+Volume read_any_volume(const std::string& path, const VolumeReadOptions& options) {
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) throw FileError(path, "no such file or folder");
-  if (fs::is_directory(status)) return read_dicom_folder(path, options.series_uid);
+  if (fs::is_directory(status))
+    return read_volume_in_child(path, "GDCM's DICOM reader",
+                                [&] { return read_dicom_folder(path, options.series_uid); });
   if (fs::is_regular_file(status) && fs::file_size(path, error) == 0)
     throw FileError(path, "the file is empty");
   if (has_nifti_extension(path)) return read_nifti(path);
-  if (itk_io::is_dicom_file(path)) return read_dicom_file(path);
-  throw FileError(path, "neither a NIfTI file (.nii, .nii.gz) nor a DICOM file");
+  return read_volume_in_child(path, "GDCM's DICOM reader", [&] {
+    if (!itk_io::is_dicom_file(path))
+      throw FileError(path, "neither a NIfTI file (.nii, .nii.gz) nor a DICOM file");
+    return read_dicom_file(path);
+  });
+}
+
+}  // namespace
+
+Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
+  Volume volume = read_any_volume(path, options);
+  // Whatever ITK made of the position, orientation and spacing tags: a scan must have a place.
+  if (!volume.voxel_to_lps.allFinite() ||
+      volume.voxel_to_lps.topLeftCorner<3, 3>().determinant() == 0.0)
+    throw FileError(path,
+                    "the scan's position, orientation or voxel size is not usable (not "
+                    "finite, or a zero voxel size)");
+  return volume;
 }
 
 }  // namespace pf
