@@ -3,6 +3,8 @@
 #include "io/file_error.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <type_traits>
 
 namespace pf {
@@ -35,7 +37,14 @@ void read_setting(const nlohmann::ordered_json& value, const std::string& key,
     if (!value.is_boolean()) throw wrong("true or false");
     field = value.get<bool>();
   } else if constexpr (std::is_integral_v<T>) {
-    if (!value.is_number_integer()) throw wrong("a whole number");
+    // get<T> would wrap a number outside T's range (1e19 iterations became negative).
+    const bool in_range = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <=
+                                    static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                              : value.is_number_integer() &&
+                                    value.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+                                    value.get<std::int64_t>() <= std::numeric_limits<T>::max();
+    if (!in_range) throw wrong("a whole number in the range of an int");
     field = value.get<T>();
   } else {
     if (!value.is_number() || !std::isfinite(value.get<double>())) throw wrong("a number");
@@ -50,7 +59,10 @@ void read_fit_settings(const nlohmann::ordered_json& object, const std::string& 
   if (!object.is_object()) {
     throw FileError(file, "settings must be a JSON object, not " + object.dump());
   }
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    // Not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const std::string& key = item.key();
+    const nlohmann::ordered_json& value = item.value();
     bool known = false;
     for_each_setting(settings, [&](const char* name, auto& field) {
       if (key != name) return;

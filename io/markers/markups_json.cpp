@@ -70,7 +70,8 @@ json parse_markups(const std::string& path) {
   }
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // A parse error, or a number too large for a double (out_of_range.406, "2e999").
     // Drop nlohmann's "[json.exception.parse_error.101] " tag; keep its line and column.
     std::string message = e.what();
     const std::size_t tag_end = message.find("] ");

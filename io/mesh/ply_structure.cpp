@@ -64,6 +64,12 @@ PlyHeader read_header(const std::string& path, const std::string& data) {
       lines.require_tokens(3, "an element name and count");
       const long count = lines.integer(2);
       if (count < 0) lines.fail("negative element count");
+      // Rows with properties take a byte or more, and no real file has more rows than bytes:
+      // a larger count is broken (and one without properties would be checked for ever).
+      if (static_cast<unsigned long>(count) > data.size())
+        lines.fail("truncated PLY: element '" + std::string(lines[1]) + "' announces " +
+                   std::to_string(count) + " rows, more than the " + std::to_string(data.size()) +
+                   " bytes of the file can hold");
       header.elements.push_back({std::string(lines[1]), static_cast<std::uint64_t>(count), {}});
     } else if (keyword == "property") {
       if (header.elements.empty()) lines.fail("a property before any element");

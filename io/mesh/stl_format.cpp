@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -73,7 +74,14 @@ void write_float(std::ostream& out, float value) {
   write_uint32(out, bits);
 }
 
-Mesh read_binary_stl(const std::string& data) {
+bool finite(const std::array<Point, 3>& corners) {
+  for (const Point& corner : corners)
+    for (const double c : corner)
+      if (!std::isfinite(c)) return false;
+  return true;
+}
+
+Mesh read_binary_stl(const std::string& path, const std::string& data) {
   const std::size_t count = read_uint32(data.data() + kHeaderBytes);
   CornerMerger merger;
   for (std::size_t t = 0; t < count; ++t) {
@@ -83,6 +91,10 @@ Mesh read_binary_stl(const std::string& data) {
     for (int c = 0; c < 3; ++c) {
       for (int k = 0; k < 3; ++k) corners[c][k] = read_float(record + 12 + 12 * c + 4 * k);
     }
+    // Checked before merging: NaN compares equal to every number and would merge silently.
+    if (!finite(corners))
+      throw FileError(path, "triangle " + std::to_string(t + 1) +
+                                ": a corner coordinate is not a finite number");
     merger.add_triangle(corners);
   }
   return merger.mesh();
@@ -102,6 +114,8 @@ Mesh read_ascii_stl(const std::string& path, const std::string& text) {
                    " vertices; STL facets are "
                    "triangles");
       }
+      if (!finite({loop[0], loop[1], loop[2]}))
+        lines.fail("a corner coordinate of the facet is not a finite number");
       merger.add_triangle({loop[0], loop[1], loop[2]});
       loop.clear();
     } else if (keyword != "solid" && keyword != "endsolid" && keyword != "facet" &&
@@ -126,7 +140,7 @@ Mesh read_stl(const std::string& path) {
   const bool has_count = data.size() >= kHeaderBytes + kCountBytes;
   const std::size_t announced = has_count ? read_uint32(data.data() + kHeaderBytes) : 0;
   const std::size_t binary_size = kHeaderBytes + kCountBytes + announced * kTriangleBytes;
-  if (has_count && data.size() == binary_size) return read_binary_stl(data);
+  if (has_count && data.size() == binary_size) return read_binary_stl(path, data);
   if (starts_with_solid(data)) return read_ascii_stl(path, data);
   if (!has_count) {
     throw FileError(path, "too short for a binary STL (" + std::to_string(data.size()) +

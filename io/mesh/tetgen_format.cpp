@@ -25,8 +25,7 @@ Nodes read_nodes(const std::string& path) {
   const std::string text = read_text_file(path);
   TextLines lines(path, text);
   if (!lines.next()) throw FileError(path, "no header line (<#points> 3 <#attributes> <markers>)");
-  const long count = lines.integer(0);
-  if (count <= 0) lines.fail("the header announces " + std::to_string(count) + " nodes");
+  const long count = lines.count(0, "nodes");
   if (lines.size() > 1 && lines.integer(1) != 3) {
     lines.fail("only 3-dimensional nodes are supported");
   }
@@ -38,7 +37,12 @@ Nodes read_nodes(const std::string& path) {
                                 std::to_string(count) + " nodes");
     }
     const long number = lines.integer(0);
-    if (v == 0) nodes.first_number = number;
+    if (v == 0) {
+      if (number != 0 && number != 1)
+        lines.fail("node numbers start at " + std::to_string(number) +
+                   "; TetGen numbers from 0 or 1");
+      nodes.first_number = number;
+    }
     if (number != nodes.first_number + v) {
       lines.fail("node number " + std::to_string(number) + " out of sequence (expected " +
                  std::to_string(nodes.first_number + v) + ")");
@@ -47,10 +51,6 @@ Nodes read_nodes(const std::string& path) {
       nodes.vertices(v, c) = lines.number(1 + static_cast<std::size_t>(c));
     }
   }
-  if (nodes.first_number != 0 && nodes.first_number != 1) {
-    throw FileError(path, "node numbers start at " + std::to_string(nodes.first_number) +
-                              "; TetGen numbers from 0 or 1");
-  }
   return nodes;
 }
 
@@ -58,8 +58,7 @@ Tetrahedra read_elements(const std::string& path, const Nodes& nodes) {
   const std::string text = read_text_file(path);
   TextLines lines(path, text);
   if (!lines.next()) throw FileError(path, "no header line (<#tetrahedra> <4 or 10> <region>)");
-  const long count = lines.integer(0);
-  if (count <= 0) lines.fail("the header announces " + std::to_string(count) + " tetrahedra");
+  const long count = lines.count(0, "tetrahedra");
   const long corners = lines.size() > 1 ? lines.integer(1) : 4;
   if (corners != 4 && corners != 10)
     lines.fail("tetrahedra have 4 or 10 nodes, not " + std::to_string(corners));

@@ -58,6 +58,15 @@ long TextLines::integer(std::size_t i) const {
   return value;
 }
 
+long TextLines::count(std::size_t i, const std::string& what) const {
+  const long value = integer(i);
+  if (value <= 0) fail("the header announces " + std::to_string(value) + " " + what);
+  if (static_cast<unsigned long>(value) > text_.size())
+    fail("the header announces " + std::to_string(value) + " " + what + ", more than the " +
+         std::to_string(text_.size()) + " bytes of the file can hold");
+  return value;
+}
+
 void TextLines::require_tokens(std::size_t count, const std::string& what) const {
   if (tokens_.size() < count) {
     fail("expected " + what + " after '" + std::string(tokens_.back()) + "'");

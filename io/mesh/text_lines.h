@@ -28,6 +28,10 @@ class TextLines {
   // Token i as a number; throws FileError naming the line when it is missing or not a number.
   double number(std::size_t i) const;
   long integer(std::size_t i) const;
+  // Token i as the number of rows a header announces: at least 1, and no more than the text has
+  // bytes (each row takes at least one), so that a broken count cannot make the reader allocate
+  // without bound. Throws FileError naming the line otherwise.
+  long count(std::size_t i, const std::string& what) const;
   // Throws FileError naming the line when the line has fewer than `count` tokens.
   void require_tokens(std::size_t count, const std::string& what) const;
 

@@ -16,9 +16,7 @@ long read_count(TextLines& lines, const char* what) {
   if (!lines.next() || is_section(lines)) {
     lines.fail(std::string("expected the number of ") + what);
   }
-  const long count = lines.integer(0);
-  if (count <= 0) lines.fail("the section announces " + std::to_string(count) + " " + what);
-  return count;
+  return lines.count(0, what);
 }
 
 // Reads `count` lines "<1-based number> <values...>", calling read_row(row) for each.

@@ -152,6 +152,9 @@ Header parse_header(const unsigned char* bytes, std::size_t count, const std::st
     if (header.dim[d] < 1)
       throw FileError(path, "invalid NIfTI header: dim[" + std::to_string(d) +
                                 "] = " + std::to_string(header.dim[d]));
+  // Where the voxels start, as a byte offset: a float in the header, so it may be anything.
+  if (!(header.vox_offset >= 0.0 && header.vox_offset < 1e15))
+    throw FileError(path, "invalid NIfTI header: vox_offset = " + format("%g", header.vox_offset));
   return header;
 }
 
@@ -199,7 +202,8 @@ void check_voxel_data_complete(const Header& header, const std::string& path) {
 }
 
 std::array<int, 3> volume_size(const Header& header, const std::string& path) {
-  int volumes = 1;
+  // Up to four sizes of up to 32767: their product needs 64 bits.
+  long long volumes = 1;
   for (int d = 4; d <= header.dim[0]; ++d) volumes *= header.dim[d];
   if (volumes > 1)
     throw FileError(path, "holds " + std::to_string(volumes) + " volumes (a " +
@@ -284,8 +288,14 @@ Geometry choose_voxel_to_lps(const Header& header, const std::string& path) {
   const std::string qform_label =
       std::string("qform (") + xform_code_name(header.qform_code) + " space)";
 
+  // A transform with NaN or infinity would place the scan nowhere: refuse it by name.
+  const auto require_finite = [&](const Eigen::Matrix4d& transform, const std::string& label) {
+    if (!transform.allFinite())
+      throw FileError(path, "the NIfTI " + label + " holds numbers that are not finite");
+  };
   Geometry geometry;
   if (sform_valid) {
+    require_finite(sform, sform_label);
     geometry.voxel_to_lps = sform;
     if (qform_valid) {
       const double gap = corner_disagreement_mm(sform, qform, size);
@@ -303,6 +313,7 @@ Geometry choose_voxel_to_lps(const Header& header, const std::string& path) {
                 format("%.3g", sform_cosine) + ", an angle of " +
                 format("%.2f", std::acos(sform_cosine) * 180.0 / std::acos(-1.0)) + " degrees)";
   if (qform_valid) {
+    require_finite(qform, qform_label);
     geometry.voxel_to_lps = qform;
     if (header.sform_code > 0)
       geometry.warnings.push_back("the NIfTI sform " + shear_reason +

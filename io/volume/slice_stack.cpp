@@ -45,6 +45,14 @@ SliceStack stack_slices(const std::vector<Eigen::Vector3d>& positions,
                         const Eigen::Vector3d& column_direction,
                         const Eigen::Vector2d& pixel_spacing_ij) {
   if (positions.empty()) throw std::invalid_argument("no slices");
+  // NaN would pass every tolerance test below and break the sort along the normal.
+  bool finite = row_direction.allFinite() && column_direction.allFinite();
+  for (const Eigen::Vector3d& p : positions) finite = finite && p.allFinite();
+  if (!finite)
+    throw std::invalid_argument(
+        "ImagePositionPatient or ImageOrientationPatient holds numbers that are not finite");
+  if (!(pixel_spacing_ij.minCoeff() > 0.0 && pixel_spacing_ij.allFinite()))
+    throw std::invalid_argument("PixelSpacing must hold two positive numbers");
   if (std::abs(row_direction.norm() - 1.0) > kDirectionTolerance ||
       std::abs(column_direction.norm() - 1.0) > kDirectionTolerance ||
       std::abs(row_direction.dot(column_direction)) > kDirectionTolerance)
