@@ -3,12 +3,11 @@
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 #include "mesh_test_support.h"
+#include "tests/support/file_size_limit.h"
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
-#include <sys/resource.h>
 #include <sys/stat.h>
 
 namespace pf {
@@ -96,26 +95,6 @@ TEST(WriteMeshErrors, InvalidMeshesAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
-// Limits the size of files this process writes, so that a write fails part-way as on a full disk.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    ::getrlimit(RLIMIT_FSIZE, &saved_);
-    previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = saved_;
-    limited.rlim_cur = bytes;
-    ::setrlimit(RLIMIT_FSIZE, &limited);
-  }
-  ~FileSizeLimit() {
-    ::setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, previous_handler_);
-  }
-
- private:
-  rlimit saved_{};
-  void (*previous_handler_)(int) = nullptr;
-};
-
 // A cube refined enough that every format needs more than the size limit.
 Mesh large_mesh() {
   Mesh mesh = test::cube_of_five_tets();
@@ -142,7 +121,7 @@ TEST_P(FailedWrite, LeavesThePreviousFileIntact) {
   const Mesh read_before = read_mesh(path);
   ASSERT_LT(before.size(), 4000u);
   {
-    const FileSizeLimit limit(4000);
+    const test::FileSizeLimit limit(4000);
     // The error names the file that failed: for TetGen, possibly the .ele of the pair.
     EXPECT_THROW(write_mesh(path, large_mesh()), FileError);
   }
