@@ -25,7 +25,8 @@ file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
 list(SORT test_dirs)
 foreach(file ${test_dirs})
   get_filename_component(dir "${file}" DIRECTORY)
-  if(NOT dir STREQUAL "support" AND (PLASTICFIT_BUILD_GUI OR NOT dir STREQUAL "gui"))
+  # The app's suites (gui, gui_*) need the GUI build.
+  if(NOT dir STREQUAL "support" AND (PLASTICFIT_BUILD_GUI OR NOT dir MATCHES "^gui(_|$)"))
     add_subdirectory(${dir})
   endif()
 endforeach()
