@@ -7,6 +7,7 @@ add_library(pf_gui_app STATIC
   file_kinds.cpp
   file_opening.cpp
   main_window.cpp
+  marked_fit.cpp
   marking/marker_display.cpp
   marking/marker_document.cpp
   marking/marker_files.cpp

@@ -23,7 +23,9 @@ DemoFiles find_demo_files(const QString& application_dir) {
     const QDir dir(folder);
     const QString scan = dir.filePath(demo_scan_name);
     const QString mesh = dir.filePath(demo_mesh_name);
-    if (QFileInfo::exists(scan) && QFileInfo::exists(mesh)) return {scan, mesh};
+    const QString icp = dir.filePath(demo_icp_name);
+    if (QFileInfo::exists(scan) && QFileInfo::exists(mesh))
+      return {scan, mesh, QFileInfo::exists(icp) ? icp : QString()};
   }
   return {};
 }

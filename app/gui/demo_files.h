@@ -1,5 +1,6 @@
 #pragma once
-// Where the demo case (scan.nii.gz + brain_template.obj) is: installed beside the program
+// Where the demo case (scan.nii.gz + brain_template.obj, and brain_case/icp.csv: ICP markers on
+// the brain's boundary in the scan) is: installed beside the program
 // (<prefix>/share/plasticfit/demo, also when the install tree was moved), at the configured
 // install prefix, or in the source tree when running from the build tree.
 #include <QString>
@@ -10,10 +11,12 @@ namespace pf {
 struct DemoFiles {
   QString scan;
   QString mesh;
+  QString icp;  // empty: not there
 };
 
 inline constexpr const char* demo_scan_name = "scan.nii.gz";
 inline constexpr const char* demo_mesh_name = "brain_template.obj";
+inline constexpr const char* demo_icp_name = "brain_case/icp.csv";
 
 // The folders to look in, in order: the installed ones first unless `application_dir` is in the
 // build tree.

@@ -3,6 +3,7 @@
 #include "app/gui/dicom_series_dialog.h"
 #include "app/gui/file_kinds.h"
 #include "app/gui/main_window.h"
+#include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/project_session.h"
@@ -115,7 +116,11 @@ bool MainWindow::openDemo() {
     return false;
   }
   scene_->removeAllMeshes();
-  return openVolume(demo.scan) && openMesh(demo.mesh);
+  if (!openVolume(demo.scan) || !openMesh(demo.mesh)) return false;
+  if (demo.icp.isEmpty()) return true;
+  // The brain's ICP markers, so that Fit > Run works at once.
+  marking_->tools()->setActiveOrgan(marking_->document()->organIndex(demo_mesh_name));
+  return marking_->importMarkers(demo.icp);
 }
 
 void MainWindow::chooseVolume() {

@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
@@ -72,6 +73,8 @@ MainWindow::MainWindow(QWidget* parent)
   session_ = new ProjectSession(this, marking_);
   session_->addActions(file_menu_, file_menu_->actions().front());
   connect(session_, &ProjectSession::modifiedChanged, this, &QWidget::setWindowModified);
+  fitting_->setCaseSource([this] { return markedFitCase(); });
+  connect(fitting_->runner(), &FitRunner::finished, this, &MainWindow::showFitErrors);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -99,6 +102,8 @@ void MainWindow::createMenus() {
   file->addAction("Open &scan...", this, &MainWindow::chooseVolume, QKeySequence::Open);
   file->addAction("Open &DICOM folder...", this, &MainWindow::chooseDicomFolder);
   file->addAction("Open &mesh...", this, &MainWindow::chooseMeshes, QKeySequence("Ctrl+M"));
+  file->addAction("Open fit &case...", this, &MainWindow::chooseFitCase)
+      ->setObjectName("open_fit_case");
   recent_menu_ = file->addMenu("&Recent files");
   updateRecentMenu();
   file->addAction("Open d&emo", this, &MainWindow::openDemo);

@@ -1,10 +1,16 @@
 #pragma once
 // The PlasticFit main window: the four linked views of a scan and its template meshes, the
 // File and View menus, drag-and-drop of files, and the status bar (LPS position, intensity).
+#include "core/markers.h"
+#include "io/fit_case/fit_case.h"
+
 #include <Eigen/Core>
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
+
+#include <optional>
+#include <string>
 
 class QLabel;
 class QMenu;
@@ -42,6 +48,9 @@ class MainWindow : public QMainWindow {
   bool openMesh(const QString& path);
   bool openPath(const QString& path);  // a scan, a mesh or a project, by its name
   bool openDemo();
+  // A `plasticfit-cli fit` case (folder or JSON): its template and markers into the marker
+  // document, and the fit job.
+  bool openFitCase(const QString& path);
 
   // Everything shown in the Messages panel (reader warnings and errors), oldest first.
   QStringList messages() const { return messages_; }
@@ -62,6 +71,13 @@ class MainWindow : public QMainWindow {
   void chooseVolume();
   void chooseDicomFolder();
   void chooseMeshes();
+  void chooseFitCase();
+  // What Fit > Run fits: the active organ's markers on its template, with the organ's settings;
+  // nullopt when it has none (the job opened as a case is fitted as it is).
+  std::optional<FitCase> markedFitCase();
+  // The finished fit's per-marker errors into the marker list, when the markers are still
+  // those that were fitted.
+  void showFitErrors();
   void updateRecentMenu();
   void showHovered(const Eigen::Vector3d& lps);
   void reportWarnings(const QString& path, const QStringList& warnings);
@@ -79,6 +95,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* messages_dock_ = nullptr;
   QPlainTextEdit* messages_view_ = nullptr;
   QStringList messages_;
+  std::string fitted_organ_;  // empty: the last run did not fit the marker document
+  MarkerSet fitted_markers_;
 };
 
 }  // namespace pf

@@ -18,4 +18,4 @@ set_target_properties(pf_gui_fitting PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_fitting PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pf_gui_fitting
   PUBLIC pf_viewers pf_io_case pf_core Qt5::Widgets
-  PRIVATE pf_fit_job pf_io_mesh pf_warnings)
+  PRIVATE pf_fit_job pf_io_mesh pf_io_volume pf_warnings)

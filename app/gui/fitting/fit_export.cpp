@@ -2,9 +2,11 @@
 
 #include "app/fit_job/fit_outputs.h"
 #include "app/fit_job/template_loading.h"
+#include "core/surface_voxelization.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"
 #include "io/mesh/mesh_io.h"
+#include "io/volume/volume_writer.h"
 
 #include <algorithm>
 #include <cctype>
@@ -40,6 +42,12 @@ void export_fit_result(const std::string& path, const FitInput& input, const Fit
   }
   const Mesh tets = result_tet_mesh(input.tet_mesh, result);
   write_mesh(path, surface ? template_surface(input.tet_mesh, tets.vertices) : tets);
+}
+
+void export_fit_label_map(const std::string& path, const FitInput& input, const FitResult& result,
+                          const Volume& grid) {
+  const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
+  write_volume(path, to_volume(voxelize_surface(template_surface(input.tet_mesh, shape), grid)));
 }
 
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,

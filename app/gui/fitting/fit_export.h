@@ -4,6 +4,7 @@
 // (.vtu with the cell arrays s, principal_stretches and stretch_ratio; .veg; .node/.ele) and
 // report.json.
 #include "core/plastic_fit.h"
+#include "core/volume.h"
 #include "io/fit_case/fit_case.h"
 
 #include <string>
@@ -18,6 +19,11 @@ std::vector<std::string> result_tet_extensions();
 // By the extension: a surface or a tet mesh. Throws pf::FileError naming `path` for another
 // extension or a failed write.
 void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result);
+
+// The result surface voxelized on `grid`'s grid (1 inside, 0 outside) as NIfTI (.nii, .nii.gz),
+// to overlay on the scan in any viewer. Throws pf::FileError naming `path`.
+void export_fit_label_map(const std::string& path, const FitInput& input, const FitResult& result,
+                          const Volume& grid);
 
 // report.json as `plasticfit-cli fit` writes it. Throws pf::FileError naming `path`.
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,

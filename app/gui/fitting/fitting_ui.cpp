@@ -8,6 +8,7 @@
 #include "app/gui/fitting/fit_settings_form.h"
 #include "app/gui/fitting/overlay_controls.h"
 #include "core/fit_defaults.h"
+#include "viewers/viewer_scene.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -87,22 +88,28 @@ void FittingUi::createDocks() {
 }
 
 void FittingUi::createMenus(QMenu* file_menu) {
-  file_menu->addAction("Open fit &case folder...", this, &FittingUi::chooseCaseFolder);
-  file_menu->addAction("Open fit case &file (JSON)...", this, &FittingUi::chooseCaseFile);
   export_menu_ = file_menu->addMenu("E&xport fit result");
   export_menu_->addAction("Result &surface (STL, OBJ, PLY, VTP)...", this, [this] {
     chooseExport("Export the result surface",
-                 dialog_filter("Surfaces", result_surface_extensions()), false);
+                 dialog_filter("Surfaces", result_surface_extensions()), &FittingUi::exportResult);
   });
   export_menu_->addAction("Result &tets (VTU, VEG, NODE/ELE)...", this, [this] {
     chooseExport("Export the result tets", dialog_filter("Tet meshes", result_tet_extensions()),
-                 false);
+                 &FittingUi::exportResult);
   });
-  export_menu_->addAction("&Report (report.json)...", this,
-                          [this] { chooseExport("Export the fit report", "JSON (*.json)", true); });
+  label_map_action_ = export_menu_->addAction("&Label map (NIfTI)...", this, [this] {
+    chooseExport("Export the result as a label map on the scan's grid", "NIfTI (*.nii.gz *.nii)",
+                 &FittingUi::exportLabelMap);
+  });
+  label_map_action_->setObjectName("export_label_map");
+  export_menu_->addAction("&Report (report.json)...", this, [this] {
+    chooseExport("Export the fit report", "JSON (*.json)", &FittingUi::exportReport);
+  });
+  connect(scene_, &ViewerScene::volumeChanged, this, &FittingUi::updateActions);
 
   QMenu* fit = window_->menuBar()->addMenu("F&it");
   run_action_ = fit->addAction("&Run fit", this, &FittingUi::runFit, QKeySequence("Ctrl+R"));
+  run_action_->setObjectName("run_fit");
   cancel_action_ =
       fit->addAction("&Cancel fit", this, &FittingUi::cancelFit, QKeySequence("Ctrl+Shift+R"));
   fit->addSeparator();
@@ -147,10 +154,12 @@ void FittingUi::connectRunner() {
 
 void FittingUi::updateActions() {
   const bool running = runner_->isRunning();
-  run_action_->setEnabled(job_ && !running);
+  const bool can_run = (job_ || case_source_) && !running;
+  run_action_->setEnabled(can_run);
   cancel_action_->setEnabled(running);
   export_menu_->setEnabled(job_fitted_ && !running);
-  panel_->runButton()->setEnabled(job_ && !running);
+  label_map_action_->setEnabled(job_fitted_ && !running && scene_->volume());
+  panel_->runButton()->setEnabled(can_run);
 }
 
 bool FittingUi::openFitCase(const QString& path) {
@@ -177,14 +186,20 @@ bool FittingUi::setJob(FitJob job) {
   if (runner_->isRunning() || !job.input) return false;
   job_ = std::make_unique<FitJob>(std::move(job));
   job_fitted_ = false;
-  const FitInput& input = *job_->input;
-  const Mesh& tets = input.tet_mesh;
-  const QString name = QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName();
-  review_->showTemplate(tets, name);
+  const Mesh& tets = job_->input->tet_mesh;
+  review_->showTemplate(tets, QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName());
   panel_->settingsForm()->setSettings(
       job_->fit_case.settings,
       resolve_fit_weights(job_->fit_case.settings, bounding_box_diagonal(tets.vertices),
                           static_cast<int>(tets.tets.rows())));
+  showJobSummary();
+  return true;
+}
+
+void FittingUi::showJobSummary() {
+  const FitInput& input = *job_->input;
+  const Mesh& tets = input.tet_mesh;
+  const QString name = QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName();
   panel_->setJobName(QString("%1: %2 tets, %3 landmarks, %4 ICP markers, %5 attachments")
                          .arg(name)
                          .arg(tets.tets.rows())
@@ -193,11 +208,50 @@ bool FittingUi::setJob(FitJob job) {
                          .arg(input.attachments.size()));
   plots_->startFit(tets);
   updateActions();
+}
+
+void FittingUi::setCaseSource(CaseSource source) {
+  case_source_ = std::move(source);
+  updateActions();
+}
+
+bool FittingUi::useCase(FitCase fit_case) {
+  const auto same_file = [](const std::string& a, const std::string& b) {
+    return QFileInfo(QString::fromStdString(a)).canonicalFilePath() ==
+           QFileInfo(QString::fromStdString(b)).canonicalFilePath();
+  };
+  if (!job_ || !same_file(job_->fit_case.template_path, fit_case.template_path)) {
+    std::ostringstream notes;
+    window_->statusBar()->showMessage(
+        QString("Loading the template %1...").arg(QString::fromStdString(fit_case.template_path)));
+    return setJob(load_fit_job(std::move(fit_case), notes));
+  }
+  // The same template: only the markers change; the form keeps the settings the user set.
+  FitCase marked = job_->fit_case;
+  marked.markers = std::move(fit_case.markers);
+  job_->input = std::make_shared<const FitInput>(
+      fit_input(marked, job_->input->tet_mesh, job_->input->initial_s));
+  job_->fit_case = std::move(marked);
+  job_fitted_ = false;
+  showJobSummary();
   return true;
 }
 
 bool FittingUi::runFit() {
-  if (!job_ || runner_->isRunning()) return false;
+  if (runner_->isRunning()) return false;
+  if (case_source_) {
+    try {
+      std::optional<FitCase> marked = case_source_();
+      if (marked && !useCase(std::move(*marked))) return false;
+    } catch (const std::exception& error) {
+      reportError(QString("Could not fit the markers.\n%1").arg(error.what()));
+      return false;
+    }
+  }
+  if (!job_) {
+    reportError("Nothing to fit: place markers on a template or open a fit case first.");
+    return false;
+  }
   review_->showShape(job_->input->tet_mesh.vertices);
   plots_->startFit(job_->input->tet_mesh);
   if (!runner_->start(job_->input, panel_->settingsForm()->settings())) return false;
@@ -227,6 +281,23 @@ bool FittingUi::exportResult(const QString& path) {
   return true;
 }
 
+bool FittingUi::exportLabelMap(const QString& path) {
+  if (!job_fitted_ || runner_->isRunning() || !scene_->volume()) {
+    reportError("A label map needs a fit result and an open scan (its grid).");
+    return false;
+  }
+  try {
+    export_fit_label_map(path.toStdString(), *runner_->input(), runner_->result(),
+                         *scene_->volume());
+  } catch (const std::exception& error) {
+    reportError(QString("Could not export the label map.\n%1").arg(error.what()));
+    return false;
+  }
+  window_->statusBar()->showMessage(
+      QString("Exported the result as a label map on the scan's grid to %1").arg(path));
+  return true;
+}
+
 bool FittingUi::exportReport(const QString& path) {
   if (!job_fitted_ || runner_->isRunning()) {
     reportError("No fit result to report yet: run a fit first.");
@@ -243,21 +314,10 @@ bool FittingUi::exportReport(const QString& path) {
   return true;
 }
 
-void FittingUi::chooseCaseFolder() {
-  const QString folder = QFileDialog::getExistingDirectory(window_, "Open fit case folder");
-  if (!folder.isEmpty()) openFitCase(folder);
-}
-
-void FittingUi::chooseCaseFile() {
-  const QString file =
-      QFileDialog::getOpenFileName(window_, "Open fit case file", {}, "Fit cases (*.json)");
-  if (!file.isEmpty()) openFitCase(file);
-}
-
-void FittingUi::chooseExport(const QString& title, const QString& filter, bool report) {
+void FittingUi::chooseExport(const QString& title, const QString& filter,
+                             bool (FittingUi::*save)(const QString&)) {
   const QString path = QFileDialog::getSaveFileName(window_, title, {}, filter);
-  if (path.isEmpty()) return;
-  report ? exportReport(path) : exportResult(path);
+  if (!path.isEmpty()) (this->*save)(path);
 }
 
 void FittingUi::reportError(const QString& text) {

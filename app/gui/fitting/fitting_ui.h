@@ -1,14 +1,16 @@
 #pragma once
-// The app's fitting and reviewing: File > Open fit case... and File > Export, the Fit menu, the
-// Fit dock (run, cancel, progress, settings, overlays) and the Fit plots dock, all driving one
-// FitRunner. MainWindow creates it once; anything else that builds a FitJob (the marker model)
-// hands it to setJob().
+// The app's fitting and reviewing: File > Export fit result, the Fit menu, the Fit dock (run,
+// cancel, progress, settings, overlays) and the Fit plots dock, all driving one FitRunner.
+// MainWindow creates it once, hands it opened cases (setJob) and tells it where Run takes the
+// markers from (setCaseSource: the marker document).
 #include "app/gui/fitting/fit_job.h"
 
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <memory>
+#include <optional>
 
 class QAction;
 class QDockWidget;
@@ -36,11 +38,18 @@ class FittingUi : public QObject {
   bool openFitCase(const QString& path);
   // Shows the job's template and settings, ready to run; false while a fit runs.
   bool setJob(FitJob job);
+  // Where Run takes its case from, asked before each run: the markers to fit now, or nullopt to
+  // fit the job as set. It throws (std::exception) with a message for the user. A case on the
+  // job's template keeps the job's tet mesh, settings and resume strains.
+  using CaseSource = std::function<std::optional<FitCase>()>;
+  void setCaseSource(CaseSource source);
   bool runFit();
   void cancelFit();
   // The last fit's result: a surface or tets by the extension, or report.json.
   bool exportResult(const QString& path);
   bool exportReport(const QString& path);
+  // The result surface voxelized on the open scan's grid, as NIfTI (.nii, .nii.gz).
+  bool exportLabelMap(const QString& path);
 
   const FitJob* job() const { return job_ ? job_.get() : nullptr; }
   FitRunner* runner() const { return runner_; }
@@ -54,9 +63,10 @@ class FittingUi : public QObject {
   void createMenus(QMenu* file_menu);
   void createDocks();
   void connectRunner();
-  void chooseCaseFolder();
-  void chooseCaseFile();
-  void chooseExport(const QString& title, const QString& filter, bool report);
+  bool useCase(FitCase fit_case);
+  void showJobSummary();
+  void chooseExport(const QString& title, const QString& filter,
+                    bool (FittingUi::*save)(const QString&));
   void updateActions();
   void reportError(const QString& text);
 
@@ -72,6 +82,8 @@ class FittingUi : public QObject {
   QAction* run_action_ = nullptr;
   QAction* cancel_action_ = nullptr;
   QMenu* export_menu_ = nullptr;
+  QAction* label_map_action_ = nullptr;
+  CaseSource case_source_;
   std::unique_ptr<FitJob> job_;
   std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
   bool job_fitted_ = false;               // the runner's result is a fit of the current job

@@ -128,15 +128,6 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     const QString folder = QFileDialog::getExistingDirectory(window_, "Export fit case to");
     if (!folder.isEmpty()) exportCase(folder);
   });
-  markers->addAction("Open &fit case folder...", this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(window_, "Open fit case folder");
-    if (!folder.isEmpty()) openFitCase(folder);
-  });
-  markers->addAction("Open fit case &JSON...", this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Open fit case", {}, "Fit case (*.json)");
-    if (!path.isEmpty()) openFitCase(path);
-  });
   markers->addSeparator();
   markers->addAction("Open &bone mesh...", this, [this] {
     const QString path =

@@ -1,0 +1,115 @@
+// Marking then fitting in one window under Xvfb, without saving a case: ICP markers placed on
+// a small sphere template in a synthetic scan, Fit > Run, the errors in the marker list, the
+// result exported as a label map on the scan's grid; and the demo's ICP markers.
+#include "app/gui/fitting/fit_runner.h"
+#include "app/gui/fitting/fitting_ui.h"
+#include "app/gui/main_window.h"
+#include "app/gui/marking/marker_list_dock.h"
+#include "app/gui/marking/marker_table_model.h"
+#include "app/gui/marking/marking_workbench.h"
+#include "io/mesh/mesh_io.h"
+#include "io/volume/volume_reader.h"
+#include "io/volume/volume_writer.h"
+#include "tests/support/test_surfaces.h"
+#include "viewers/viewer_scene.h"
+
+#include <QAction>
+#include <QDir>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+
+using namespace pf;
+
+namespace {
+
+const QString output_dir = QStringLiteral(PLASTICFIT_TEST_OUTPUT "/gui_marked_fit");
+constexpr double kRadius = 10.0;  // the template sphere's; the markers are on a larger one
+
+}  // namespace
+
+class GuiMarkedFitTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QDir(output_dir).removeRecursively();
+    QDir().mkpath(output_dir);
+    Volume scan;
+    scan.size = {40, 40, 40};
+    scan.voxels.assign(40 * 40 * 40, 100.0f);
+    scan.voxel_to_lps.block<3, 1>(0, 3) = Eigen::Vector3d::Constant(-19.5);
+    scan_path_ = output_dir + "/scan.nii.gz";
+    write_volume(scan_path_.toStdString(), scan);
+    template_path_ = output_dir + "/sphere.obj";
+    write_mesh(template_path_.toStdString(), test::icosphere(2, kRadius));
+  }
+
+  void fitsTheMarkersPlacedAndExportsTheLabelMap() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openVolume(scan_path_));
+    QVERIFY(window.openMesh(template_path_));
+    MarkerDocument* document = window.marking()->document();
+    const int organ = document->organIndex("sphere.obj");
+    QVERIFY(organ >= 0);
+    // Twelve ICP markers 1.2x out along the icosahedron's vertex directions.
+    const Mesh directions = test::icosphere(0, 1.0);
+    for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
+      document->placeIcpMarker(organ, 1.2 * kRadius * directions.vertices.row(v).transpose());
+
+    auto* run = window.findChild<QAction*>("run_fit");
+    QVERIFY(run && run->isEnabled());
+    run->trigger();
+    FitRunner* runner = window.fitting()->runner();
+    QTRY_VERIFY_WITH_TIMEOUT(runner->hasResult() && !runner->isRunning(), 120000);
+
+    const FitResult& result = runner->result();
+    QCOMPARE(result.after.icp.size(), std::size_t{12});
+    QVERIFY(result.after.mean(result.after.icp) < 0.5 * result.before.mean(result.before.icp));
+    MarkerTableModel* model = window.marking()->dock()->model(MarkerKind::icp);
+    QCOMPARE(model->rowCount(), 12);
+    for (int row = 0; row < 12; ++row)
+      QVERIFY(model->data(model->index(row, MarkerTableModel::Error), Qt::DisplayRole).isValid());
+    for (const MarkerRecord& m : document->markers(organ, MarkerKind::icp)) QVERIFY(m.hasError());
+    QImage(window.grab().toImage()).save(output_dir + "/after_fit.png");
+
+    auto* label_map = window.findChild<QAction*>("export_label_map");
+    QVERIFY(label_map && label_map->isEnabled());
+    const QString path = output_dir + "/result_label.nii.gz";
+    QVERIFY(window.fitting()->exportLabelMap(path));
+    const Volume labels = read_volume(path.toStdString());
+    QVERIFY(labels.size == (std::array<int, 3>{40, 40, 40}));
+    QVERIFY(labels.voxel_to_lps.isApprox(window.scene()->volume()->voxel_to_lps, 1e-5));
+    QVERIFY(labels.at(20, 20, 20) > 0);  // the centre
+    QVERIFY(labels.at(31, 20, 20) > 0);  // 11.5 mm out: inside the fitted (larger) sphere
+    QCOMPARE(labels.at(0, 0, 0), 0.0f);  // a corner
+  }
+
+  void demoHasTheBrainIcpMarkers() {
+    MainWindow window;
+    QVERIFY(window.openDemo());
+    MarkerDocument* document = window.marking()->document();
+    const int organ = document->organIndex("brain_template.obj");
+    QVERIFY(organ >= 0);
+    QCOMPARE(document->markers(organ, MarkerKind::icp).size(), std::size_t{300});
+    QVERIFY(window.findChild<QAction*>("run_fit")->isEnabled());
+  }
+
+ private:
+  QString scan_path_, template_path_;
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // Recent files and the autosave journal stay inside the test output.
+  qputenv("XDG_CONFIG_HOME", PLASTICFIT_TEST_OUTPUT "/gui_marked_fit_config");
+  qputenv("XDG_DATA_HOME", PLASTICFIT_TEST_OUTPUT "/gui_marked_fit_data");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("PlasticFit-tests");
+  GuiMarkedFitTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_gui_marked_fit.moc"
