@@ -2,6 +2,7 @@
 
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
+#include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/project_session.h"
@@ -75,6 +76,13 @@ MainWindow::MainWindow(QWidget* parent)
   connect(session_, &ProjectSession::modifiedChanged, this, &QWidget::setWindowModified);
   fitting_->setCaseSource([this] { return markedFitCase(); });
   connect(fitting_->runner(), &FitRunner::finished, this, &MainWindow::showFitErrors);
+  const auto update_marked_case = [this] {
+    const int organ = marking_->tools()->activeOrgan();
+    fitting_->setMarkedCaseReady(organ >= 0 && !marking_->document()->markerSet(organ).empty());
+  };
+  connect(marking_->document(), &MarkerDocument::markersChanged, this, update_marked_case);
+  connect(marking_->document(), &MarkerDocument::organsChanged, this, update_marked_case);
+  connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, update_marked_case);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

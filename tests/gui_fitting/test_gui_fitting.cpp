@@ -308,7 +308,7 @@ class GuiFittingTest : public QObject {
     QCOMPARE(report["status"].get<std::string>(), std::string("finished"));
     QCOMPARE(report["errors"]["icp"]["count"].get<int>(), 40);
     QCOMPARE(report["iterations"].get<int>(), static_cast<int>(result.log.size()));
-    QCOMPARE(report["settings"]["eta_stop"].get<double>(), 0.0);
+    QCOMPARE(report["settings"]["given"]["eta_stop"].get<double>(), 0.0);
 
     QVERIFY(!fitting()->exportResult(output_dir + "/export/result.xyz"));
     QVERIFY2(fitting()->lastError().contains("result.xyz"), qPrintable(fitting()->lastError()));

@@ -517,7 +517,7 @@ class GuiMarkingTest : public QObject {
     QCOMPARE(restarted.exitCode(), 0);
     const MarkerSet before = read_markups_json((folder + "/before_kill.mrk.json").toStdString());
     const MarkerSet restored = read_markups_json((folder + "/restored.mrk.json").toStdString());
-    QCOMPARE(before.icp.size(), std::size_t(3));
+    QCOMPARE(before.icp.size(), std::size_t(300 + 3));  // the demo's and three clicked
     QCOMPARE(before.landmarks.size(), std::size_t(1));
     expectSameMarkers(restored, before);
   }
@@ -553,6 +553,11 @@ class GuiMarkingTest : public QObject {
     auto window = std::make_unique<MainWindow>();
     show(*window);
     if (!window->openDemo()) return window;
+    // These tests mark from scratch: the demo's ICP markers go (test_gui_marked_fit checks them).
+    std::vector<MarkerDocument::Organ> organs = window->marking()->document()->organs();
+    for (MarkerDocument::Organ& organ : organs)
+      for (std::vector<MarkerRecord>& markers : organ.markers) markers.clear();
+    window->marking()->document()->restore(std::move(organs));
     QTest::qWait(200);
     return window;
   }

@@ -154,7 +154,7 @@ void FittingUi::connectRunner() {
 
 void FittingUi::updateActions() {
   const bool running = runner_->isRunning();
-  const bool can_run = (job_ || case_source_) && !running;
+  const bool can_run = (job_ || (case_source_ && marked_case_ready_)) && !running;
   run_action_->setEnabled(can_run);
   cancel_action_->setEnabled(running);
   export_menu_->setEnabled(job_fitted_ && !running);
@@ -212,6 +212,11 @@ void FittingUi::showJobSummary() {
 
 void FittingUi::setCaseSource(CaseSource source) {
   case_source_ = std::move(source);
+  updateActions();
+}
+
+void FittingUi::setMarkedCaseReady(bool ready) {
+  marked_case_ready_ = ready;
   updateActions();
 }
 

@@ -43,6 +43,8 @@ class FittingUi : public QObject {
   // job's template keeps the job's tet mesh, settings and resume strains.
   using CaseSource = std::function<std::optional<FitCase>()>;
   void setCaseSource(CaseSource source);
+  // Whether the source has markers to fit now: Run is enabled for them without a job.
+  void setMarkedCaseReady(bool ready);
   bool runFit();
   void cancelFit();
   // The last fit's result: a surface or tets by the extension, or report.json.
@@ -84,6 +86,7 @@ class FittingUi : public QObject {
   QMenu* export_menu_ = nullptr;
   QAction* label_map_action_ = nullptr;
   CaseSource case_source_;
+  bool marked_case_ready_ = false;
   std::unique_ptr<FitJob> job_;
   std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
   bool job_fitted_ = false;               // the runner's result is a fit of the current job
