@@ -24,8 +24,8 @@ add_executable(test_gui_marked_fit test_gui_marked_fit.cpp)
 set_target_properties(test_gui_marked_fit PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_gui_marked_fit PRIVATE
   PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}")
-target_link_libraries(test_gui_marked_fit PRIVATE pf_gui_app pf_io_mesh pf_io_volume
-  pf_test_support Qt5::Test ${VTK_LIBRARIES} pf_warnings)
+target_link_libraries(test_gui_marked_fit PRIVATE pf_gui_app pf_io_markers pf_io_mesh
+  pf_io_volume pf_test_support Qt5::Test ${VTK_LIBRARIES} pf_warnings)
 vtk_module_autoinit(TARGETS test_gui_marked_fit MODULES ${VTK_LIBRARIES})
 add_test(NAME gui_marked_fit
   COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_marked_fit>)

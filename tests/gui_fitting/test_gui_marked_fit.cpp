@@ -7,6 +7,7 @@
 #include "app/gui/marking/marker_list_dock.h"
 #include "app/gui/marking/marker_table_model.h"
 #include "app/gui/marking/marking_workbench.h"
+#include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
 #include "io/volume/volume_writer.h"
@@ -85,6 +86,34 @@ class GuiMarkedFitTest : public QObject {
     QVERIFY(labels.at(20, 20, 20) > 0);  // the centre
     QVERIFY(labels.at(31, 20, 20) > 0);  // 11.5 mm out: inside the fitted (larger) sphere
     QCOMPARE(labels.at(0, 0, 0), 0.0f);  // a corner
+  }
+
+  void aFitCaseOpensForMarkingAndFitting() {
+    const QString folder = output_dir + "/case";
+    QDir().mkpath(folder);
+    write_mesh((folder + "/template.obj").toStdString(), test::icosphere(2, kRadius));
+    std::vector<MarkerPoint> icp;
+    const Mesh directions = test::icosphere(0, 1.0);
+    for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
+      icp.push_back(
+          {"p" + std::to_string(v), 1.1 * kRadius * directions.vertices.row(v).transpose()});
+    write_point_csv((folder + "/icp.csv").toStdString(), icp);
+
+    MainWindow window;
+    QVERIFY(window.openFitCase(folder));
+    MarkerDocument* document = window.marking()->document();
+    const int organ = document->organIndex("template.obj");
+    QVERIFY(organ >= 0);
+    QCOMPARE(document->markers(organ, MarkerKind::icp).size(), icp.size());
+    QVERIFY(window.fitting()->job());
+    QCOMPARE(window.fitting()->job()->input->icp_targets.size(), icp.size());
+    // Run takes the markers as they are now: one removed before running.
+    document->removeMarkers({document->markers(organ, MarkerKind::icp).front().id});
+    QVERIFY(window.fitting()->runFit());
+    FitRunner* runner = window.fitting()->runner();
+    QTRY_VERIFY_WITH_TIMEOUT(runner->hasResult() && !runner->isRunning(), 120000);
+    QCOMPARE(runner->input()->icp_targets.size(), icp.size() - 1);
+    for (const MarkerRecord& m : document->markers(organ, MarkerKind::icp)) QVERIFY(m.hasError());
   }
 
   void demoHasTheBrainIcpMarkers() {
