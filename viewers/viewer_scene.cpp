@@ -17,6 +17,7 @@ namespace pf {
 struct ViewerScene::Impl {
   struct SceneMesh {
     QString name;
+    MeshRole role = MeshRole::markable;
     QColor color;
     vtkSmartPointer<vtkPolyData> surface;
     bool visible = true;
@@ -60,9 +61,10 @@ std::shared_ptr<const Volume> ViewerScene::sharedVolume() const { return impl_->
 
 vtkImageData* ViewerScene::voxelImage() const { return impl_->image; }
 
-int ViewerScene::addMesh(const Mesh& mesh, const QString& name) {
+int ViewerScene::addMesh(const Mesh& mesh, const QString& name, MeshRole role) {
   const int index = meshCount();
-  impl_->meshes.push_back({name, mesh_palette_color(index), surface_polydata(mesh), true, {}});
+  impl_->meshes.push_back(
+      {name, role, mesh_palette_color(index), surface_polydata(mesh), true, {}});
   emit meshesChanged();
   return index;
 }
@@ -70,6 +72,8 @@ int ViewerScene::addMesh(const Mesh& mesh, const QString& name) {
 int ViewerScene::meshCount() const { return static_cast<int>(impl_->meshes.size()); }
 
 QString ViewerScene::meshName(int index) const { return impl_->meshes.at(index).name; }
+
+MeshRole ViewerScene::meshRole(int index) const { return impl_->meshes.at(index).role; }
 
 QColor ViewerScene::meshColor(int index) const { return impl_->meshes.at(index).color; }
 

@@ -20,6 +20,10 @@ class vtkPolyData;
 
 namespace pf {
 
+// A template or bone the user marks on, or a fit's review overlay (its template and result shown
+// beside the organ), which the marking tools leave alone.
+enum class MeshRole { markable, review };
+
 class ViewerScene : public QObject {
   Q_OBJECT
 
@@ -36,9 +40,10 @@ class ViewerScene : public QObject {
   vtkImageData* voxelImage() const;
 
   // Adds a template mesh (LPS mm) with the next colour of a fixed palette; returns its index.
-  int addMesh(const Mesh& mesh, const QString& name);
+  int addMesh(const Mesh& mesh, const QString& name, MeshRole role = MeshRole::markable);
   int meshCount() const;
   QString meshName(int index) const;
+  MeshRole meshRole(int index) const;
   QColor meshColor(int index) const;
   vtkPolyData* meshSurface(int index) const;  // triangles, LPS mm
   void removeAllMeshes();

@@ -74,6 +74,8 @@ class GuiMarkedFitTest : public QObject {
     for (int row = 0; row < 12; ++row)
       QVERIFY(model->data(model->index(row, MarkerTableModel::Error), Qt::DisplayRole).isValid());
     for (const MarkerRecord& m : document->markers(organ, MarkerKind::icp)) QVERIFY(m.hasError());
+    // The fit's template and result overlays are shown, not offered as organs to mark.
+    QCOMPARE(document->organCount(), 1);
     QImage(window.grab().toImage()).save(output_dir + "/after_fit.png");
 
     auto* label_map = window.findChild<QAction*>("export_label_map");

@@ -43,11 +43,11 @@ void FitReview::showTemplate(const Mesh& tet_mesh, const QString& name) {
   tet_mesh_ = tet_mesh;
   shape_ = tet_mesh.vertices;
   s_.resize(0);
-  const int template_index = scene_->addMesh(tet_mesh, name + " (template)");
+  const int template_index = scene_->addMesh(tet_mesh, name + " (template)", MeshRole::review);
   template_surface_ = scene_->meshSurface(template_index);
   scene_->setMeshColor(template_index, template_color_);
   scene_->setMeshVisible(template_index, template_visible_);
-  const int result_index = scene_->addMesh(tet_mesh, name + " (result)");
+  const int result_index = scene_->addMesh(tet_mesh, name + " (result)", MeshRole::review);
   result_surface_ = scene_->meshSurface(result_index);
   scene_->setMeshColor(result_index, result_color_);
   scene_->setMeshVisible(result_index, result_visible_);

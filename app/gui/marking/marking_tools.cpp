@@ -382,7 +382,7 @@ MarkingTools::MarkingTools(MarkerDocument* document, MarkerDisplay* display, Vie
     impl_->pickers.clear();
     for (int m = 0; m < impl_->scene->meshCount(); ++m) {
       const QString name = impl_->scene->meshName(m);
-      if (impl_->bones.contains(name)) continue;
+      if (impl_->bones.contains(name) || impl_->scene->meshRole(m) == MeshRole::review) continue;
       const int organ = impl_->document->addOrgan(name);
       if (impl_->organ < 0) setActiveOrgan(organ);
     }
