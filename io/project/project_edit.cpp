@@ -5,9 +5,7 @@
 
 namespace pf {
 
-namespace {
-
-const char* kind_name(MarkerKind kind) {
+const char* marker_kind_name(MarkerKind kind) {
   switch (kind) {
     case MarkerKind::landmark:
       return "landmark";
@@ -18,6 +16,8 @@ const char* kind_name(MarkerKind kind) {
   }
   return "marker";
 }
+
+namespace {
 
 std::vector<MarkerPair>& pairs_of(MarkerSet& markers, MarkerKind kind) {
   return kind == MarkerKind::landmark ? markers.landmarks : markers.attachments;
@@ -40,13 +40,13 @@ void require_index(const Organ& organ, MarkerKind kind, std::size_t index, bool 
   const std::size_t count = count_of(organ.markers, kind);
   if (inserting ? index <= count : index < count) return;
   throw std::invalid_argument("organ '" + organ.name + "' has " + std::to_string(count) + " " +
-                              kind_name(kind) + "s; there is no number " +
+                              marker_kind_name(kind) + "s; there is no number " +
                               std::to_string(index + 1) + (inserting ? " to insert at" : ""));
 }
 
 void check_marker(MarkerKind kind, const Marker& marker) {
   if ((kind == MarkerKind::icp) != std::holds_alternative<MarkerPoint>(marker)) {
-    throw std::invalid_argument(std::string("a ") + kind_name(kind) + " must be " +
+    throw std::invalid_argument(std::string("a ") + marker_kind_name(kind) + " must be " +
                                 (kind == MarkerKind::icp ? "a point" : "a pair of points"));
   }
 }

@@ -12,6 +12,7 @@
 namespace pf {
 
 enum class MarkerKind { landmark, icp, attachment };
+const char* marker_kind_name(MarkerKind kind);  // "landmark", "ICP marker", "attachment"
 
 // An ICP marker is a MarkerPoint; a landmark or attachment a MarkerPair.
 using Marker = std::variant<MarkerPoint, MarkerPair>;

@@ -8,16 +8,23 @@
 
 namespace pf {
 
-const char* marker_kind_name(MarkerKind kind) {
-  switch (kind) {
-    case MarkerKind::landmark:
-      return "landmark";
-    case MarkerKind::icp:
-      return "ICP marker";
-    case MarkerKind::attachment:
-      return "attachment";
-  }
-  return "marker";
+MarkerRecord MarkerRecord::fromPair(const MarkerPair& pair, MarkerKind kind) {
+  MarkerRecord m;
+  m.kind = kind;
+  m.label = pair.label;
+  m.template_point = pair.template_point;
+  m.position = pair.target;
+  m.locked = pair.locked;
+  return m;
+}
+
+MarkerRecord MarkerRecord::fromPoint(const MarkerPoint& point) {
+  MarkerRecord m;
+  m.kind = MarkerKind::icp;
+  m.label = point.label;
+  m.position = point.position;
+  m.locked = point.locked;
+  return m;
 }
 
 namespace {
@@ -358,25 +365,10 @@ std::vector<MarkerId> MarkerDocument::importMarkers(int organ, const MarkerSet& 
                                                     const QString& source) {
   std::vector<MarkerRecord> imported;
   const auto add_pairs = [&](const std::vector<MarkerPair>& pairs, MarkerKind kind) {
-    for (const MarkerPair& pair : pairs) {
-      MarkerRecord m;
-      m.kind = kind;
-      m.label = pair.label;
-      m.template_point = pair.template_point;
-      m.position = pair.target;
-      m.locked = pair.locked;
-      imported.push_back(m);
-    }
+    for (const MarkerPair& pair : pairs) imported.push_back(MarkerRecord::fromPair(pair, kind));
   };
   add_pairs(set.landmarks, MarkerKind::landmark);
-  for (const MarkerPoint& point : set.icp) {
-    MarkerRecord m;
-    m.kind = MarkerKind::icp;
-    m.label = point.label;
-    m.position = point.position;
-    m.locked = point.locked;
-    imported.push_back(m);
-  }
+  for (const MarkerPoint& point : set.icp) imported.push_back(MarkerRecord::fromPoint(point));
   add_pairs(set.attachments, MarkerKind::attachment);
   return addMarkers(organ, std::move(imported),
                     QString("Import %1 markers from %2").arg(imported.size()).arg(source));

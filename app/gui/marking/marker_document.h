@@ -23,7 +23,6 @@ namespace pf {
 
 inline constexpr std::array<MarkerKind, 3> all_marker_kinds{MarkerKind::landmark, MarkerKind::icp,
                                                             MarkerKind::attachment};
-const char* marker_kind_name(MarkerKind kind);  // "landmark", "ICP marker", "attachment"
 
 using MarkerId = std::uint64_t;  // unique within a document, never reused; 0 = none
 
@@ -50,6 +49,10 @@ struct MarkerRecord {
   bool hasError() const { return error == error; }
   // What a fit can use: both points of a pair, the position of an ICP marker.
   bool complete() const { return hasPosition() && (kind == MarkerKind::icp || hasTemplatePoint()); }
+
+  // A landmark or attachment read from a file, and an ICP marker (no id yet).
+  static MarkerRecord fromPair(const MarkerPair& pair, MarkerKind kind);
+  static MarkerRecord fromPoint(const MarkerPoint& point);
 };
 
 // Which point of a marker: its position in the scan or (pairs) its point on the template.

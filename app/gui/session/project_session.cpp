@@ -34,29 +34,15 @@ MarkerDocument::Organ document_organ(const Organ& organ) {
   result.name = organ.name;
   const auto pairs = [](const std::vector<MarkerPair>& pairs, MarkerKind kind) {
     std::vector<MarkerRecord> records;
-    for (const MarkerPair& pair : pairs) {
-      MarkerRecord m;
-      m.kind = kind;
-      m.label = pair.label;
-      m.template_point = pair.template_point;
-      m.position = pair.target;
-      m.locked = pair.locked;
-      records.push_back(m);
-    }
+    for (const MarkerPair& pair : pairs) records.push_back(MarkerRecord::fromPair(pair, kind));
     return records;
   };
   result.markers[static_cast<int>(MarkerKind::landmark)] =
       pairs(organ.markers.landmarks, MarkerKind::landmark);
   result.markers[static_cast<int>(MarkerKind::attachment)] =
       pairs(organ.markers.attachments, MarkerKind::attachment);
-  for (const MarkerPoint& point : organ.markers.icp) {
-    MarkerRecord m;
-    m.kind = MarkerKind::icp;
-    m.label = point.label;
-    m.position = point.position;
-    m.locked = point.locked;
-    result.markers[static_cast<int>(MarkerKind::icp)].push_back(m);
-  }
+  for (const MarkerPoint& point : organ.markers.icp)
+    result.markers[static_cast<int>(MarkerKind::icp)].push_back(MarkerRecord::fromPoint(point));
   return result;
 }
 
