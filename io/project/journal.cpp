@@ -59,6 +59,18 @@ std::string header_line(const std::string& journal_path, const std::string& proj
 
 std::string error_text(int error) { return std::strerror(error); }
 
+// A header field that is a string when present: anything else means the header was damaged, and
+// nlohmann's own type_error would not name the journal.
+std::string header_text(const json& header, const char* key, const std::string& journal_path) {
+  const auto field = header.find(key);
+  if (field == header.end()) return {};
+  if (!field->is_string()) {
+    throw FileError(journal_path,
+                    std::string("its header's '") + key + "' is " + field->dump() + ", not a text");
+  }
+  return field->get<std::string>();
+}
+
 // The journal in `text`; `valid_bytes` is where its last good line ends (what resume keeps).
 JournalContents parse_journal(const std::string& journal_path, const std::string& text,
                               std::size_t& valid_bytes);
@@ -195,9 +207,9 @@ JournalContents parse_journal(const std::string& journal_path, const std::string
                                           " is not supported (this PlasticFit reads version " +
                                           std::to_string(kJournalVersion) + ")");
       }
-      const std::string project = header.value("project", "");
+      const std::string project = header_text(header, "project", journal_path);
       contents.project_path = project.empty() ? project : resolved_path(project, dir);
-      const std::string digest = header.value("project_digest", "");
+      const std::string digest = header_text(header, "project_digest", journal_path);
       if (!project.empty() && digest_of_file(contents.project_path) != digest) {
         contents.warnings.push_back(journal_path + ": warning: " + contents.project_path +
                                     " was changed after these edits began; they are replayed "

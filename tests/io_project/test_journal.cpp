@@ -245,6 +245,20 @@ TEST(ProjectJournal, NotAJournalIsNamed) {
   expect_file_error([&] { read_journal(newer); }, newer, "journal version 9");
 }
 
+// fuzz_project found this: a number where the header has the project's path or digest threw
+// nlohmann's type_error, which named neither the journal nor the problem.
+TEST(ProjectJournal, AMistypedHeaderFieldIsNamed) {
+  const fs::path dir = fresh_folder("mistyped");
+  const std::string digest = test::write_text(
+      dir / "d.journal", "{\"plasticfit_journal\": 1, \"project\": \"\", \"project_digest\": 1}\n");
+  expect_file_error([&] { restore_from_journal(digest); }, digest,
+                    "its header's 'project_digest' is 1, not a text");
+  const std::string project =
+      test::write_text(dir / "p.journal", "{\"plasticfit_journal\": 1, \"project\": [2]}\n");
+  expect_file_error([&] { restore_from_journal(project); }, project,
+                    "its header's 'project' is [2], not a text");
+}
+
 TEST(ProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
   const fs::path dir = fresh_folder("stale");
   const std::string file = (dir / "hand.plasticfit").string();
