@@ -1,10 +1,12 @@
 # The building blocks of a fit job, shared by plasticfit-cli and the app (Qt-free): template
 # loading (surface -> tets), marker embedding, plastic-strain input, the output folder and the
-# result files with the report, and a project's organs as fit jobs.
+# result files with the report, a project's organs as fit jobs, and the overlap removal between
+# fitted organs (`separate`).
 add_library(pf_fit_job STATIC
   fit_input_loading.cpp
   fit_outputs.cpp
   marker_embedding.cpp
+  muscle_separation.cpp
   output_folder.cpp
   plastic_strain_input.cpp
   project_fit_case.cpp
@@ -12,4 +14,4 @@ add_library(pf_fit_job STATIC
 )
 target_include_directories(pf_fit_job PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pf_fit_job PUBLIC pf_core pf_io_common pf_io_mesh pf_io_case pf_io_project
-  PRIVATE pf_warnings)
+  PRIVATE nlohmann_json::nlohmann_json pf_warnings)

@@ -7,3 +7,7 @@ pf_add_gtest(test_separate_cli
   SOURCES separation_cases.cpp test_separate_command.cpp
   LIBS pf_core pf_io_mesh nlohmann_json::nlohmann_json pf_test_support
   LABELS separation cli)
+pf_add_gtest(test_project_separation
+  SOURCES separation_cases.cpp test_project_separation.cpp
+  LIBS pf_fit_job pf_core pf_io_mesh pf_test_support
+  LABELS separation)
