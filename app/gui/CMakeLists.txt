@@ -1,5 +1,6 @@
 # The Qt application `plasticfit`. Everything but main() is a library the GUI tests link.
 add_subdirectory(fitting)
+add_subdirectory(separation)
 add_library(pf_gui_app STATIC
   command_line.cpp
   demo_files.cpp
@@ -16,6 +17,7 @@ add_library(pf_gui_app STATIC
   marking/marking_tools.cpp
   marking/marking_workbench.cpp
   marking/tool_cursors.cpp
+  organ_separation.cpp
   recent_files.cpp
   session/marker_set_edit.cpp
   session/project_session.cpp
@@ -30,7 +32,7 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_gui_fitting pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
+  PUBLIC pf_viewers pf_gui_fitting pf_gui_separation pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
   PRIVATE ${VTK_LIBRARIES} pf_warnings)
 
 add_executable(plasticfit main.cpp)

@@ -74,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent)
   session_ = new ProjectSession(this, marking_);
   session_->addActions(file_menu_, file_menu_->actions().front());
   connect(session_, &ProjectSession::modifiedChanged, this, &QWidget::setWindowModified);
+  createSeparation();
   fitting_->setCaseSource([this] { return markedFitCase(); });
   connect(fitting_->runner(), &FitRunner::finished, this, &MainWindow::showFitErrors);
   const auto update_marked_case = [this] {

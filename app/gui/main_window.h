@@ -23,6 +23,7 @@ class FittingUi;
 class FourUpView;
 class MarkingWorkbench;
 class ProjectSession;
+class SeparationUi;
 class ViewerScene;
 
 class MainWindow : public QMainWindow {
@@ -39,6 +40,8 @@ class MainWindow : public QMainWindow {
   MarkingWorkbench* marking() const { return marking_; }
   // The project file and the autosave journal.
   ProjectSession* session() const { return session_; }
+  // Fit > Remove overlaps between organs, on the session's fitted organs.
+  SeparationUi* separation() const { return separation_; }
   // The open scan (empty: none) as the project records it.
   QString scanPath() const { return scan_path_; }
   QString scanSeriesUid() const { return scan_series_uid_; }
@@ -78,6 +81,7 @@ class MainWindow : public QMainWindow {
   // The finished fit's per-marker errors into the marker list, when the markers are still
   // those that were fitted.
   void showFitErrors();
+  void createSeparation();
   void updateRecentMenu();
   void showHovered(const Eigen::Vector3d& lps);
   void reportWarnings(const QString& path, const QStringList& warnings);
@@ -88,6 +92,7 @@ class MainWindow : public QMainWindow {
   FittingUi* fitting_ = nullptr;
   MarkingWorkbench* marking_ = nullptr;
   ProjectSession* session_ = nullptr;
+  SeparationUi* separation_ = nullptr;
   QMenu* file_menu_ = nullptr;
   QString scan_path_, scan_series_uid_;
   QMenu* recent_menu_ = nullptr;

@@ -108,6 +108,7 @@ void FittingUi::createMenus(QMenu* file_menu) {
   connect(scene_, &ViewerScene::volumeChanged, this, &FittingUi::updateActions);
 
   QMenu* fit = window_->menuBar()->addMenu("F&it");
+  fit_menu_ = fit;
   run_action_ = fit->addAction("&Run fit", this, &FittingUi::runFit, QKeySequence("Ctrl+R"));
   run_action_->setObjectName("run_fit");
   cancel_action_ =

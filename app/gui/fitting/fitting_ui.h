@@ -59,6 +59,7 @@ class FittingUi : public QObject {
   FitPanel* panel() const { return panel_; }
   OverlayControls* overlays() const { return overlays_; }
   FitPlots* plots() const { return plots_; }
+  QMenu* fitMenu() const { return fit_menu_; }
   QString lastError() const { return last_error_; }
 
  private:
@@ -84,6 +85,7 @@ class FittingUi : public QObject {
   QAction* run_action_ = nullptr;
   QAction* cancel_action_ = nullptr;
   QMenu* export_menu_ = nullptr;
+  QMenu* fit_menu_ = nullptr;
   QAction* label_map_action_ = nullptr;
   CaseSource case_source_;
   bool marked_case_ready_ = false;

@@ -124,6 +124,14 @@ Project ProjectSession::currentProject() const {
   return project;
 }
 
+void ProjectSession::setOrganResults(const std::map<std::string, OrganResult>& results) {
+  for (Organ& organ : saved_.organs) {
+    const auto found = results.find(organ.name);
+    if (found != results.end()) organ.result = found->second;
+  }
+  setStructureChanged();
+}
+
 void ProjectSession::startJournal(bool resume, const std::string& path) {
   journal_needs_project_ = !resume && project_path_.empty();
   try {

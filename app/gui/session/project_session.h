@@ -43,6 +43,11 @@ class ProjectSession : public QObject {
   // The project as the app holds it now (scan, organs with their markers, bones).
   Project currentProject() const;
 
+  // The organs' fit results become `results` (by organ name; the others keep theirs), as a
+  // separation of their overlaps leaves them: the project is modified, the change journaled,
+  // and the next save records the new files.
+  void setOrganResults(const std::map<std::string, OrganResult>& results);
+
   // Each returns false after telling the user why (a message naming the file).
   bool saveProject(const QString& path);
   bool save();  // asks for a file when the project was never saved
