@@ -27,6 +27,7 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QFileInfo>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -267,6 +268,17 @@ class GuiSeparationTest : public QObject {
     QVERIFY(separation()->revert());
     QCOMPARE(window_->session()->currentProject().organs[0].result.surface,
              outcome->separated[0].surface);
+    QVERIFY(separation()->overlay()->isEmpty());
+
+    // Another project: the last separation is not its to revert.
+    QVERIFY(separation()->run());
+    QVERIFY(finished.wait(60000));
+    QVERIFY(separation()->panel()->revertButton()->isEnabled());
+    QVERIFY(window_->session()->saveProject(QString::fromStdString(project_path)));
+    QVERIFY(window_->session()->openProject(
+        QString::fromStdString(write_project(fresh_dir("another"), 2))));
+    QVERIFY(!separation()->panel()->revertButton()->isEnabled());
+    QVERIFY(!separation()->revert());
     QVERIFY(separation()->overlay()->isEmpty());
   }
 

@@ -36,6 +36,11 @@ int SeparationOverlay::indexOf(const vtkPolyData* surface) const {
   return -1;
 }
 
+bool SeparationOverlay::inScene() const {
+  return std::any_of(parts_.begin(), parts_.end(),
+                     [this](const Part& part) { return indexOf(part.surface) >= 0; });
+}
+
 void SeparationOverlay::clear() {
   // From the last: removing a mesh moves the later ones down.
   for (auto part = parts_.rbegin(); part != parts_.rend(); ++part) {

@@ -31,6 +31,8 @@ class SeparationOverlay : public QObject {
   void show(const SeparationOutcome& outcome, const std::vector<QColor>& colors);
   void clear();
   bool isEmpty() const { return parts_.empty(); }
+  // False once the scene has dropped every part (another project opened).
+  bool inScene() const;
 
   // Before (the input shapes and their overlaps) or after the separation.
   void setShowingBefore(bool before);

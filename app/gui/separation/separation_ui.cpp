@@ -3,6 +3,7 @@
 #include "app/gui/separation/separation_overlay.h"
 #include "app/gui/separation/separation_panel.h"
 #include "app/gui/separation/separation_runner.h"
+#include "viewers/viewer_scene.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -49,6 +50,13 @@ SeparationUi::SeparationUi(QMainWindow* window, ViewerScene* scene, QMenu* fit_m
           &SeparationOverlay::setShowingBefore);
   connect(panel_, &SeparationPanel::overlayVisibleChanged, overlay_,
           &SeparationOverlay::setVisible);
+  // Another project replaces the scene's meshes: the last separation is not this project's.
+  connect(scene, &ViewerScene::meshesChanged, this, [this] {
+    if (changing_overlay_ || !applied_ || overlay_->inScene()) return;
+    applied_.reset();
+    overlay_->clear();
+    panel_->showReverted("The project changed since the last separation.");
+  });
   connect(runner_, &SeparationRunner::finished, this, &SeparationUi::showOutcome);
   connect(runner_, &SeparationRunner::failed, this, [this](const QString& text) {
     panel_->setRunning(false, {});
@@ -103,7 +111,9 @@ void SeparationUi::showOutcome() {
   }
   results_(results);
   applied_ = outcome;
+  changing_overlay_ = true;
   overlay_->show(*outcome, colors);
+  changing_overlay_ = false;
   overlay_->setShowingBefore(panel_->beforeToggle()->isChecked());
   overlay_->setVisible(panel_->overlayToggle()->isChecked());
   panel_->setRunning(false, {});
@@ -127,7 +137,9 @@ bool SeparationUi::revert() {
     previous[input.muscles[i].name] = applied_->previous[i];
   results_(previous);
   applied_.reset();
+  changing_overlay_ = true;
   overlay_->clear();
+  changing_overlay_ = false;
   const QString text =
       "Reverted: the organs' results are those before the separation again (its files stay "
       "on disk).";

@@ -74,6 +74,7 @@ class SeparationUi : public QObject {
   QAction* action_ = nullptr;
   Project separated_project_;  // the project as the running or last separation took it
   std::shared_ptr<const SeparationOutcome> applied_;  // the outcome whose results are applied
+  bool changing_overlay_ = false;  // the overlay's own meshes come and go, not the project's
   QString last_error_;
 };
 
