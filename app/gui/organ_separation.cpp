@@ -16,7 +16,10 @@ void MainWindow::createSeparation() {
       });
   connect(separation_, &SeparationUi::error, this, &MainWindow::reportError);
   connect(separation_, &SeparationUi::message, this, &MainWindow::statusBarMessage);
-  connect(session_, &ProjectSession::modifiedChanged, separation_, &SeparationUi::updateAction);
+  // Queued: the session also reports changes while the window is being destroyed (its undo
+  // stack going), when the project can no longer be asked.
+  connect(session_, &ProjectSession::modifiedChanged, separation_, &SeparationUi::updateAction,
+          Qt::QueuedConnection);
 }
 
 }  // namespace pf

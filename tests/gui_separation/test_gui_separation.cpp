@@ -315,6 +315,7 @@ class GuiSeparationTest : public QObject {
   void says_why_when_there_is_nothing_to_separate() {
     const QString dir = fresh_dir("one_fitted");
     QVERIFY(window_->session()->openProject(QString::fromStdString(write_project(dir, 1))));
+    QTest::qWait(10);
     QVERIFY(!separation()->action()->isEnabled());
     QVERIFY(!separation()->run());
     QVERIFY2(separation()->lastError().contains("Nothing to separate"),
