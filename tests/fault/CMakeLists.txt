@@ -2,7 +2,7 @@
 # process, NaN and infinity in every input format, unusable templates and unreachable markers,
 # and the inputs the fuzzers found (fuzz_inputs/), each replayed through its reader.
 pf_add_gtest(test_fault
-  SOURCES test_failed_writes.cpp test_reader_isolation.cpp test_non_finite_inputs.cpp
+  SOURCES file_replay.cpp test_failed_writes.cpp test_reader_isolation.cpp test_non_finite_inputs.cpp
     test_bad_fits.cpp test_fuzz_findings.cpp
   LIBS pf_io_case pf_io_markers pf_io_mesh pf_io_volume pf_core pf_test_support
   LABELS fault)

@@ -7,6 +7,7 @@
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"
 #include "io/markers/marker_io.h"
+#include "tests/fault/file_replay.h"
 #include "tests/support/file_errors.h"
 #include "tests/support/file_size_limit.h"
 #include "tests/support/test_files.h"
@@ -170,12 +171,7 @@ TEST_P(FailingWriter, NeverReplacesADevice) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MarkersAndReports, FailingWriter, ::testing::ValuesIn(kWriters),
-                         [](const auto& info) {
-                           std::string name = info.param.file;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return test::test_name_of_file(info.param.file); });
 
 }  // namespace
 }  // namespace pf

@@ -1,9 +1,6 @@
 // Every input the fuzzers (fuzz/) or a review of the parsers found to crash, hang, leak or
 // misbehave, replayed through its reader: each must now give a clear FileError naming the file.
-#include "io/fit_case/fit_case.h"
-#include "io/markers/marker_io.h"
-#include "io/mesh/mesh_io.h"
-#include "io/volume/volume_reader.h"
+#include "tests/fault/file_replay.h"
 #include "tests/support/file_errors.h"
 
 #include <gtest/gtest.h>
@@ -18,31 +15,6 @@ struct Finding {
   const char* problem;  // what the error must say
   const char* was;      // what the input did before the fix
 };
-
-bool ends_with(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The reader the fuzz target of this kind of file calls.
-void read_as_the_app_does(const std::string& path) {
-  if (ends_with(path, ".nii") || ends_with(path, ".dcm")) {
-    read_volume(path);
-  } else if (ends_with(path, ".mrk.json")) {
-    std::vector<std::string> warnings;
-    read_markups_json(path, warnings);
-  } else if (ends_with(path, ".fcsv")) {
-    read_fcsv(path);
-  } else if (ends_with(path, "pairs.csv")) {
-    read_pair_csv(path);
-  } else if (ends_with(path, ".csv")) {
-    read_point_csv(path);
-  } else if (ends_with(path, ".json")) {
-    read_fit_case(path);
-  } else {
-    read_mesh(path);
-  }
-}
 
 const Finding kFindings[] = {
     {"nifti_nan_vox_offset.nii", "invalid NIfTI header: vox_offset = nan",
@@ -80,16 +52,11 @@ class FuzzFinding : public ::testing::TestWithParam<Finding> {};
 
 TEST_P(FuzzFinding, IsAClearFileErrorNamingTheFile) {
   const std::string path = std::string(PLASTICFIT_FUZZ_INPUTS) + "/" + GetParam().file;
-  test::expect_file_error([&] { read_as_the_app_does(path); }, path, GetParam().problem);
+  test::expect_file_error([&] { test::read_as_the_app_does(path); }, path, GetParam().problem);
 }
 
 INSTANTIATE_TEST_SUITE_P(Replayed, FuzzFinding, ::testing::ValuesIn(kFindings),
-                         [](const auto& info) {
-                           std::string name = info.param.file;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return test::test_name_of_file(info.param.file); });
 
 }  // namespace
 }  // namespace pf

@@ -1,8 +1,6 @@
 // NaN and infinity in every kind of input file are refused with an error naming the file; none
 // is silently dropped, merged or turned into a number.
-#include "io/markers/marker_io.h"
-#include "io/mesh/mesh_io.h"
-#include "io/volume/volume_reader.h"
+#include "tests/fault/file_replay.h"
 #include "tests/support/file_errors.h"
 #include "tests/support/test_files.h"
 
@@ -19,21 +17,10 @@ namespace {
 using test::expect_file_error;
 
 struct NonFiniteFile {
-  const char* name;
+  const char* name;  // read by the reader for its name (file_replay.h)
   std::string contents;
-  void (*read)(const std::string& path);
   const char* problem;
 };
-
-void read_a_mesh(const std::string& path) { read_mesh(path); }
-void read_points(const std::string& path) { read_point_csv(path); }
-void read_pairs(const std::string& path) { read_pair_csv(path); }
-void read_fiducials(const std::string& path) { read_fcsv(path); }
-void read_markups(const std::string& path) {
-  std::vector<std::string> warnings;
-  read_markups_json(path, warnings);
-}
-void read_a_volume(const std::string& path) { read_volume(path); }
 
 std::string float_bytes(float value) {
   std::string bytes(4, '\0');
@@ -75,38 +62,38 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kInf = std::numeric_limits<float>::infinity();
 
 const NonFiniteFile kFiles[] = {
-    {"points.csv", "x,y,z\n1,2,3\n4,inf,6\n", read_points, "line 3: y is not a finite number"},
+    {"points.csv", "x,y,z\n1,2,3\n4,inf,6\n", "line 3: y is not a finite number"},
     {"pairs.csv", "template_x,template_y,template_z,target_x,target_y,target_z\n0,0,0,nan,0,0\n",
-     read_pairs, "line 2: target_x is not a finite number"},
-    {"points_overflow.csv", "x,y,z\n1e999,0,0\n", read_points, "line 2: x is out of range"},
+     "line 2: target_x is not a finite number"},
+    {"points_overflow.csv", "x,y,z\n1e999,0,0\n", "line 2: x is out of range"},
     {"fiducials.fcsv",
      "# CoordinateSystem = LPS\nvtkMRMLMarkupsFiducialNode_1,1,NaN,3,0,0,0,1,1,1,0,F-1,,\n",
-     read_fiducials, "line 2: y is not a finite number"},
+     "line 2: y is not a finite number"},
     {"markers.mrk.json",
      R"({"markups": [{"type": "Fiducial", "controlPoints": [{"label": "tip", "position": [1, 2e999, 3]}]}]})",
-     read_markups, "invalid JSON: number overflow parsing '2e999'"},
-    {"mesh.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", read_a_mesh, "NaN or infinity"},
-    {"mesh_inf.obj", "v 0 0 0\nv 1 0 -inf\nv 0 1 0\nf 1 2 3\n", read_a_mesh, "NaN or infinity"},
+     "invalid JSON: number overflow parsing '2e999'"},
+    {"mesh.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", "NaN or infinity"},
+    {"mesh_inf.obj", "v 0 0 0\nv 1 0 -inf\nv 0 1 0\nf 1 2 3\n", "NaN or infinity"},
     {"ascii.stl",
      "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 nan 0\n"
      "endloop\nendfacet\nendsolid s\n",
-     read_a_mesh, "not a finite number"},
-    {"binary_nan.stl", binary_stl_with_corner(kNaN), read_a_mesh, "not a finite number"},
-    {"binary_inf.stl", binary_stl_with_corner(kInf), read_a_mesh, "not a finite number"},
+     "not a finite number"},
+    {"binary_nan.stl", binary_stl_with_corner(kNaN), "not a finite number"},
+    {"binary_inf.stl", binary_stl_with_corner(kInf), "not a finite number"},
     {"mesh.ply",
      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
      "z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
      "nan\n3 0 1 2\n",
-     read_a_mesh, "NaN or infinity"},
+     "NaN or infinity"},
     {"mesh.vtk",
      "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n0 0 0 1 0 0 0 nan "
      "0\nPOLYGONS 1 4\n3 0 1 2\n",
-     read_a_mesh, "Error reading ascii data"},  // VTK's words for a "nan" it cannot parse
+     "Error reading ascii data"},  // VTK's words for a "nan" it cannot parse
     {"tet.veg",
      "*VERTICES\n4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 inf\n*ELEMENTS\nTET\n1 4 0\n1 1 2 3 4\n",
-     read_a_mesh, "NaN or infinity"},
-    {"scan.nii", nifti_with_sform_offset(kNaN), read_a_volume, "not finite"},
-    {"scan_inf.nii", nifti_with_sform_offset(kInf), read_a_volume, "not finite"},
+     "NaN or infinity"},
+    {"scan.nii", nifti_with_sform_offset(kNaN), "not finite"},
+    {"scan_inf.nii", nifti_with_sform_offset(kInf), "not finite"},
 };
 
 class NonFiniteInput : public ::testing::TestWithParam<NonFiniteFile> {};
@@ -114,16 +101,11 @@ class NonFiniteInput : public ::testing::TestWithParam<NonFiniteFile> {};
 TEST_P(NonFiniteInput, IsRefusedNamingTheFile) {
   const NonFiniteFile& file = GetParam();
   const std::string path = test::write_text(test::fresh_folder("input") / file.name, file.contents);
-  expect_file_error([&] { file.read(path); }, path, file.problem);
+  expect_file_error([&] { test::read_as_the_app_does(path); }, path, file.problem);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFormat, NonFiniteInput, ::testing::ValuesIn(kFiles),
-                         [](const auto& info) {
-                           std::string name = info.param.name;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return test::test_name_of_file(info.param.name); });
 
 }  // namespace
 }  // namespace pf
