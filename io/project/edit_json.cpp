@@ -3,6 +3,7 @@
 #include "io/fit_case/fit_settings_json.h"
 #include "io/project/project_json.h"
 
+#include <cstdint>
 #include <stdexcept>
 #include <type_traits>
 
@@ -32,6 +33,15 @@ MarkerKind kind_from(const json& text) {
 }
 
 json point_json(const Eigen::Vector3d& p) { return json::array({p.x(), p.y(), p.z()}); }
+
+// A marker's place in its list. get<std::size_t> would convert a fraction or 1e30 (undefined
+// behaviour beyond the range) and wrap a negative number: a journal line holding one is not an
+// edit (fuzz_project finding).
+std::size_t index_from(const json& value) {
+  if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0))
+    throw std::invalid_argument("'index' must be a whole number from 0, not " + value.dump());
+  return value.get<std::size_t>();
+}
 
 Eigen::Vector3d point_from(const json& value) {
   if (!value.is_array() || value.size() != 3) throw std::invalid_argument("not a 3D point");
@@ -130,14 +140,14 @@ ProjectEdit edit_from_json(const json& object, const std::filesystem::path& dir)
   if (edit == "insert_marker" || edit == "replace_marker") {
     const std::string organ = object.at("organ").get<std::string>();
     const MarkerKind kind = kind_from(object.at("kind"));
-    const auto index = object.at("index").get<std::size_t>();
+    const auto index = index_from(object.at("index"));
     const Marker marker = marker_from(object.at("marker"));
     if (edit == "insert_marker") return InsertMarker{organ, kind, index, marker};
     return ReplaceMarker{organ, kind, index, marker};
   }
   if (edit == "remove_marker") {
     return RemoveMarker{object.at("organ").get<std::string>(), kind_from(object.at("kind")),
-                        object.at("index").get<std::size_t>()};
+                        index_from(object.at("index"))};
   }
   if (edit == "set_markers") {
     return SetMarkers{object.at("organ").get<std::string>(), marker_set_from(object.at("markers"))};

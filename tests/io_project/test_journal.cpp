@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 namespace pf {
 namespace {
@@ -257,6 +258,33 @@ TEST(ProjectJournal, AMistypedHeaderFieldIsNamed) {
       test::write_text(dir / "p.journal", "{\"plasticfit_journal\": 1, \"project\": [2]}\n");
   expect_file_error([&] { restore_from_journal(project); }, project,
                     "its header's 'project' is [2], not a text");
+}
+
+TEST(ProjectJournal, AnIndexThatIsNotAWholeNumberEndsTheReplayWithAWarning) {
+  // fuzz_project: "index": 1e30 was converted to an integer (undefined behaviour), -1 wrapped.
+  const fs::path dir = fresh_folder("index");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  const std::pair<std::string, std::string> written_and_shown[] = {
+      {"1e30", "1e+30"}, {"-1", "-1"}, {"0.5", "0.5"}, {"\"0\"", "\"0\""}};
+  for (const auto& [index, shown] : written_and_shown) {
+    const std::string path = journal_path_for(file);
+    { ProjectJournal::start(path, file).append(RemoveMarker{"biceps", MarkerKind::icp, 0}); }
+    std::ofstream(path, std::ios::app)
+        << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":)" << index << "}\n"
+        << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":0})"
+        << "\n";
+    const RestoredProject restored = restore_from_journal(path);
+    EXPECT_EQ(restored.edits, 1u) << index;
+    ASSERT_EQ(restored.warnings.size(), 1u) << index;
+    EXPECT_NE(restored.warnings[0].find(path +
+                                        ": warning: line 3 is not an edit ('index' must "
+                                        "be a whole number from 0, not " +
+                                        shown + "); the edits after it are not replayed"),
+              std::string::npos)
+        << restored.warnings[0];
+  }
 }
 
 TEST(ProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
