@@ -18,6 +18,8 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <array>
+#include <limits>
+#include <sstream>
 #include <vector>
 
 namespace pf::mesh_formats {
@@ -86,17 +88,26 @@ std::map<std::string, Eigen::MatrixXd> from_vtk_arrays(vtkFieldData& attributes,
   return arrays;
 }
 
+// A point number of a cell or of the boundary triangles as our int index. VTK's readers do not
+// check them, and a cast of one beyond int would wrap onto another point (from a double, it is
+// undefined); those in int's range are checked against the points with the rest of the mesh.
+template <class Number>
+int point_index(Number number, const std::string& where, const std::string& path) {
+  if (!(number >= 0 && number <= static_cast<Number>(std::numeric_limits<int>::max())) ||
+      number != static_cast<Number>(static_cast<int>(number))) {
+    std::ostringstream text;
+    text << where << " refers to point " << number << ", not a point number";
+    throw FileError(path, text.str());
+  }
+  return static_cast<int>(number);
+}
+
 // Cells of a dataset split into triangles and tets, each remembering its source cell.
 struct SplitCells {
   std::vector<std::array<int, 3>> triangles;
   std::vector<vtkIdType> triangle_sources;
   std::vector<std::array<int, 4>> tets;
   std::vector<vtkIdType> tet_sources;
-
-  void add_triangle(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType source) {
-    triangles.push_back({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
-    triangle_sources.push_back(source);
-  }
 };
 
 SplitCells split_cells(vtkDataSet& data, const std::string& path) {
@@ -106,26 +117,36 @@ SplitCells split_cells(vtkDataSet& data, const std::string& path) {
     const int type = data.GetCellType(cell);
     data.GetCellPoints(cell, ids);
     const vtkIdType n = ids->GetNumberOfIds();
+    const auto point = [&](vtkIdType k) {
+      return point_index(ids->GetId(k), "cell " + std::to_string(cell), path);
+    };
+    const auto add_triangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+      split.triangles.push_back({point(a), point(b), point(c)});
+      split.triangle_sources.push_back(cell);
+    };
     switch (type) {
       case VTK_TETRA:
-        split.tets.push_back({static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
-                              static_cast<int>(ids->GetId(2)), static_cast<int>(ids->GetId(3))});
+        if (n != 4) {
+          throw FileError(path, "cell " + std::to_string(cell) + " is a tetrahedron of " +
+                                    std::to_string(n) + " points");
+        }
+        split.tets.push_back({point(0), point(1), point(2), point(3)});
         split.tet_sources.push_back(cell);
         break;
       case VTK_TRIANGLE:
       case VTK_QUAD:
       case VTK_POLYGON:
         for (vtkIdType k = 2; k < n; ++k) {
-          split.add_triangle(ids->GetId(0), ids->GetId(k - 1), ids->GetId(k), cell);
+          add_triangle(0, k - 1, k);
         }
         break;
       case VTK_TRIANGLE_STRIP:
         // Every other triangle of a strip is flipped to keep a consistent orientation.
         for (vtkIdType k = 2; k < n; ++k) {
           if (k % 2 == 0) {
-            split.add_triangle(ids->GetId(k - 2), ids->GetId(k - 1), ids->GetId(k), cell);
+            add_triangle(k - 2, k - 1, k);
           } else {
-            split.add_triangle(ids->GetId(k - 1), ids->GetId(k - 2), ids->GetId(k), cell);
+            add_triangle(k - 1, k - 2, k);
           }
         }
         break;
@@ -154,7 +175,9 @@ Triangles boundary_triangles_from_field_data(vtkFieldData& field, const std::str
   }
   Triangles triangles(array->GetNumberOfTuples(), 3);
   for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t) {
-    for (int c = 0; c < 3; ++c) triangles(t, c) = static_cast<int>(array->GetComponent(t, c));
+    const std::string where = std::string("boundary triangle ") + std::to_string(t);
+    for (int c = 0; c < 3; ++c)
+      triangles(t, c) = point_index(array->GetComponent(t, c), where, path);
   }
   return triangles;
 }
