@@ -7,6 +7,7 @@
 # Seeds: corpus/<target>/ (small files from ../shared/data and the tests). `ctest -L fuzz` runs
 # every target for PLASTICFIT_FUZZ_SECONDS from its seeds; by hand, e.g.
 #   build/sanitize/fuzz/fuzz_obj -max_total_time=600 /tmp/obj-corpus fuzz/corpus/fuzz_obj
+# or, for a campaign over several targets with CI's flags: fuzz/run_campaign.sh.
 set(PLASTICFIT_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs under ctest")
 
 add_library(pf_fuzz_input STATIC fuzz_input.cpp)
