@@ -7,17 +7,26 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+extern "C" {
+void dtrsm_(const char* side, const char* uplo, const char* trans, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
+}
 
 namespace pf {
 
 namespace {
 
-// Columns per block: measured on a 35k-tet Laplacian factor, per-column time falls from 1 to
-// ~64 columns and rises again beyond.
-constexpr Eigen::Index kMaxBlockColumns = 64;
+// Fewer columns per block than this make the BLAS calls on the small supernodes dominate
+// (measured: 16 columns cost ~2x per column what 300 do on a 35k-tet Laplacian factor).
+constexpr Eigen::Index kMinBlockColumns = 32;
 
 // OpenBLAS runs single-threaded while the blocks run in parallel: its own threads on top of
 // ours oversubscribe the cores, and its spin-waiting made the solves 3-4x slower in wall time
@@ -45,24 +54,6 @@ class SingleThreadedBlas {
   int threads_ = 0;
 };
 
-// One thread's CHOLMOD workspace, with the solution and scratch buffers kept between blocks.
-struct Workspace {
-  cholmod_common common;
-  cholmod_dense *x = nullptr, *y = nullptr, *e = nullptr;
-  Workspace() {
-    cholmod_start(&common);
-    common.print = 0;
-  }
-  ~Workspace() {
-    cholmod_free_dense(&x, &common);
-    cholmod_free_dense(&y, &common);
-    cholmod_free_dense(&e, &common);
-    cholmod_finish(&common);
-  }
-  Workspace(const Workspace&) = delete;
-  Workspace& operator=(const Workspace&) = delete;
-};
-
 // The lower triangle of a compressed `a` as CHOLMOD sees a symmetric matrix (no copy).
 cholmod_sparse lower_view(const Eigen::SparseMatrix<double>& a) {
   cholmod_sparse s{};
@@ -87,17 +78,81 @@ Eigen::SparseMatrix<double> compressed(const Eigen::SparseMatrix<double>& a) {
   return c;
 }
 
+// L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
+// `stride`, rows in the factor's permuted order). Supernode s is a dense column-major block
+// of nsrow x nscol at L->x + px[s]: the triangle L1 on its columns, then L2 on the rows
+// listed in L->s. In BLAS terms the right-hand sides are X^T (columns x n, leading dimension
+// `stride`), so L1^-1 X1 becomes X1^T L1^-T, and so on. `scratch` holds L2 X1 (or the
+// gathered rows for L2^T), columns x off-diagonal rows.
+void supernodal_solve(const cholmod_factor& l, double* x, int columns, int stride,
+                      std::vector<double>& scratch) {
+  const int* super = static_cast<const int*>(l.super);
+  const int* pi = static_cast<const int*>(l.pi);
+  const int* px = static_cast<const int*>(l.px);
+  const int* row_index = static_cast<const int*>(l.s);
+  const double* values = static_cast<const double*>(l.x);
+  const int supernodes = static_cast<int>(l.nsuper);
+  const double one = 1.0, minus_one = -1.0, zero = 0.0;
+  const auto block = [&](int s, int& first, int& nscol, int& nsrow, int& below) {
+    first = super[s];
+    nscol = super[s + 1] - first;
+    nsrow = pi[s + 1] - pi[s];
+    below = nsrow - nscol;
+    scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(below) * columns));
+  };
+  for (int s = 0; s < supernodes; ++s) {  // L z = y
+    int first, nscol, nsrow, below;
+    block(s, first, nscol, nsrow, below);
+    const double* l1 = values + px[s];
+    double* x1 = x + std::size_t(first) * stride;
+    dtrsm_("R", "L", "T", "N", &columns, &nscol, &one, l1, &nsrow, x1, &stride);
+    if (below == 0) continue;
+    double* e = scratch.data();
+    dgemm_("N", "T", &columns, &below, &nscol, &one, x1, &stride, l1 + nscol, &nsrow, &zero, e,
+           &columns);
+    const int* rows = row_index + pi[s] + nscol;
+    for (int i = 0; i < below; ++i) {
+      double* target = x + std::size_t(rows[i]) * stride;
+      const double* update = e + std::size_t(i) * columns;
+      for (int j = 0; j < columns; ++j) target[j] -= update[j];
+    }
+  }
+  for (int s = supernodes - 1; s >= 0; --s) {  // L^T x = z
+    int first, nscol, nsrow, below;
+    block(s, first, nscol, nsrow, below);
+    const double* l1 = values + px[s];
+    double* x1 = x + std::size_t(first) * stride;
+    if (below > 0) {
+      double* e = scratch.data();
+      const int* rows = row_index + pi[s] + nscol;
+      for (int i = 0; i < below; ++i)
+        std::copy_n(x + std::size_t(rows[i]) * stride, columns, e + std::size_t(i) * columns);
+      dgemm_("N", "N", &columns, &nscol, &below, &minus_one, e, &columns, l1 + nscol, &nsrow, &one,
+             x1, &stride);
+    }
+    dtrsm_("R", "L", "N", "N", &columns, &nscol, &one, l1, &nsrow, x1, &stride);
+  }
+}
+
 }  // namespace
 
 struct BlockCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
   bool factorized = false;
-  mutable tbb::enumerable_thread_specific<Workspace> workspaces;
+  mutable tbb::enumerable_thread_specific<std::vector<double>> scratch;
 
   Impl() {
     cholmod_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
+    // Coarser supernodes than CHOLMOD's defaults (4/16/48 columns, 80/10/5 % zeros): fewer,
+    // larger BLAS calls in the solves for a few more explicit zeros (measured on a 35k-tet
+    // Laplacian: nnz(L) with zeros 3.9M -> 4.9M, solves ~20 % faster).
+    common.nrelax[0] = 16;
+    common.nrelax[1] = 32;
+    common.nrelax[2] = 96;
+    common.zrelax[1] = 0.2;
+    common.zrelax[2] = 0.1;
     common.print = 0;
   }
   ~Impl() {
@@ -106,6 +161,24 @@ struct BlockCholesky::Impl {
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
+
+  // y := (L L^T)^-1 y for y in the factor's row order, one block of columns per core.
+  void solve_permuted(RowMajorMatrixXd& y) const {
+    const Eigen::Index cols = y.cols();
+    const Eigen::Index threads = std::max(1, tbb::this_task_arena::max_concurrency());
+    const Eigen::Index blocks =
+        std::max<Eigen::Index>(1, std::min(threads, cols / kMinBlockColumns));
+    const Eigen::Index width = (cols + blocks - 1) / blocks;
+    const SingleThreadedBlas single_threaded_blas;
+    tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
+      const Eigen::Index first = b * width, count = std::min(width, cols - first);
+      if (count <= 0) return;
+      supernodal_solve(*factor, y.data() + first, static_cast<int>(count), static_cast<int>(cols),
+                       scratch.local());
+    });
+  }
+
+  const int* permutation() const { return static_cast<const int*>(factor->Perm); }
 };
 
 BlockCholesky::BlockCholesky() : impl_(std::make_unique<Impl>()) {}
@@ -132,7 +205,8 @@ bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& a) {
   if (!d.factor || static_cast<Eigen::Index>(d.factor->n) != a.rows()) analyze(a);
   cholmod_sparse view = lower_view(a);
   cholmod_factorize(&view, d.factor, &d.common);
-  d.factorized = d.common.status == CHOLMOD_OK && d.factor->minor == d.factor->n;
+  d.factorized = d.common.status == CHOLMOD_OK && d.factor->minor == d.factor->n &&
+                 d.factor->is_super && d.factor->is_ll;
   return d.factorized;
 }
 
@@ -142,44 +216,34 @@ Eigen::Index BlockCholesky::size() const {
   return impl_->factor ? static_cast<Eigen::Index>(impl_->factor->n) : 0;
 }
 
+namespace {
+void check_solvable(bool factorized, Eigen::Index rows, Eigen::Index n) {
+  if (!factorized) throw std::logic_error("BlockCholesky::solve before a successful factorize");
+  if (rows != n)
+    throw std::invalid_argument("BlockCholesky: right-hand side has " + std::to_string(rows) +
+                                " rows, the matrix " + std::to_string(n));
+}
+}  // namespace
+
+void BlockCholesky::solve_rows_in_place(Eigen::Ref<RowMajorMatrixXd> b) const {
+  const Impl& d = *impl_;
+  check_solvable(d.factorized, b.rows(), size());
+  if (b.cols() == 0) return;
+  const int* perm = d.permutation();
+  const Eigen::Index n = b.rows();
+  RowMajorMatrixXd y(n, b.cols());
+  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { y.row(i) = b.row(perm[i]); });
+  d.solve_permuted(y);
+  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { b.row(perm[i]) = y.row(i); });
+}
+
 void BlockCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const {
   const Impl& d = *impl_;
-  if (!d.factorized) throw std::logic_error("BlockCholesky::solve before a successful factorize");
-  const Eigen::Index n = size();
-  if (b.rows() != n)
-    throw std::invalid_argument("BlockCholesky: right-hand side has " + std::to_string(b.rows()) +
-                                " rows, the matrix " + std::to_string(n));
-  const Eigen::Index cols = b.cols();
-  if (cols == 0) return;
-  // As few blocks of at most kMaxBlockColumns as give every thread the same number.
-  const Eigen::Index threads = std::max(1, tbb::this_task_arena::max_concurrency());
-  const Eigen::Index rounds =
-      (cols + threads * kMaxBlockColumns - 1) / (threads * kMaxBlockColumns);
-  const Eigen::Index block = (cols + threads * rounds - 1) / (threads * rounds);
-  const Eigen::Index blocks = (cols + block - 1) / block;
-  std::atomic<bool> failed{false};
-  const SingleThreadedBlas single_threaded_blas;
-  tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index j) {
-    Workspace& w = d.workspaces.local();
-    const Eigen::Index first = j * block, count = std::min(block, cols - first);
-    auto columns = b.middleCols(first, count);
-    cholmod_dense rhs{};
-    rhs.nrow = static_cast<size_t>(n);
-    rhs.ncol = static_cast<size_t>(count);
-    rhs.nzmax = static_cast<size_t>(n * count);
-    rhs.d = static_cast<size_t>(b.outerStride());
-    rhs.x = columns.data();
-    rhs.xtype = CHOLMOD_REAL;
-    rhs.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_solve2(CHOLMOD_A, d.factor, &rhs, nullptr, &w.x, nullptr, &w.y, &w.e, &w.common)) {
-      failed = true;
-      return;
-    }
-    columns = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-        static_cast<const double*>(w.x->x), n, count,
-        Eigen::OuterStride<>(static_cast<Eigen::Index>(w.x->d)));
-  });
-  if (failed) throw std::runtime_error("CHOLMOD solve failed");
+  check_solvable(d.factorized, b.rows(), size());
+  if (b.cols() == 0) return;
+  RowMajorMatrixXd rows = b;
+  solve_rows_in_place(rows);
+  b = rows;
 }
 
 Eigen::MatrixXd BlockCholesky::solve(const Eigen::MatrixXd& b) const {

@@ -1,15 +1,18 @@
 #pragma once
-// A sparse symmetric positive definite Cholesky factorization (CHOLMOD, supernodal) whose
-// solves with many right-hand sides run in blocks of columns, one block per task across the
-// cores, each thread with its own CHOLMOD workspace. Measured on a 35k-tet Laplacian factor
-// (one thread): 600 columns at once took ~2x longer per column than blocks of 64, whose rows
-// of the right-hand side CHOLMOD gathers per supernode stay closer together in memory.
+// A sparse symmetric positive definite Cholesky factorization (CHOLMOD, supernodal) with its
+// own solve for many right-hand sides. CHOLMOD's solve keeps them column-major, so each
+// supernode gathers and scatters one row of every right-hand side per row of L, a cache line
+// per entry; here they are held row-major (the rows a supernode touches are contiguous) and
+// split into one block of columns per core. Measured on a 35k-tet Laplacian factor, 600
+// right-hand sides: 0.6 ms CPU per column against CHOLMOD's 1.5-1.8 ms.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include <memory>
 
 namespace pf {
+
+using RowMajorMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 class BlockCholesky {
  public:
@@ -28,7 +31,9 @@ class BlockCholesky {
   Eigen::Index size() const;
 
   // b := A^{-1} b for every column of b (any outer stride). Throws std::logic_error when not
-  // factorized, std::invalid_argument for a wrong row count, std::runtime_error if CHOLMOD fails.
+  // factorized, std::invalid_argument for a wrong row count. The row-major form is the fast
+  // one; the column-major form copies b into it and back.
+  void solve_rows_in_place(Eigen::Ref<RowMajorMatrixXd> b) const;
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 

@@ -56,9 +56,9 @@ bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::
 Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& rows) {
   if (!cholesky_.factorized()) throw std::logic_error("marker_jacobian: K is not factorized");
   Stopwatch watch(timings_.z_solves);
-  Eigen::MatrixXd y = Eigen::MatrixXd(rows.transpose());
+  RowMajorMatrixXd y = RowMajorMatrixXd(rows.transpose());
   zero_pinned_rows(y);
-  cholesky_.solve_in_place(y);
+  cholesky_.solve_rows_in_place(y);
   const Eigen::MatrixXd yt = y.transpose();  // rows x 3n
   const SparseMatrixd& d = plastic_derivative_;
   Eigen::MatrixXd z(rows.rows(), d.cols());

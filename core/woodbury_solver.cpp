@@ -40,12 +40,18 @@ Eigen::VectorXd tet_major(const Components& c) {
   return s;
 }
 
-// C += A^T A on the upper triangle.
-void add_gram_upper(const Eigen::MatrixXd& a, Eigen::MatrixXd& c) {
+// C += A^T A on the upper triangle (A row-major: to BLAS the column-major A^T).
+void add_gram_upper(const RowMajorMatrixXd& a, Eigen::MatrixXd& c) {
   const int n = static_cast<int>(a.cols()), k = static_cast<int>(a.rows());
-  const int lda = static_cast<int>(a.outerStride()), ldc = static_cast<int>(c.outerStride());
+  const int lda = std::max(1, static_cast<int>(a.outerStride()));
+  const int ldc = static_cast<int>(c.outerStride());
   const double one = 1.0;
-  dsyrk_("U", "T", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+  dsyrk_("U", "N", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
+// The mean of every column of g as a row, as a product (a streaming pass over row-major g).
+Eigen::RowVectorXd column_means(const Eigen::Ref<const RowMajorMatrixXd>& g) {
+  return (g.transpose() * Eigen::VectorXd::Constant(g.rows(), 1.0 / g.rows())).transpose();
 }
 
 // y += op(A) x with op(A) = A or A^T: a pass over a Z of often a gigabyte, memory-bound, so
@@ -96,16 +102,17 @@ struct WoodburySolver::Impl {
   // Lsc^+ applied to every column of g in place: the minimum-norm solution of Lsc x = g - mean.
   // Grounding tet 0 gives a solution with x_0 = 0 that also satisfies row 0 (columns of Lsc sum
   // to zero); the second mean removal makes it the one orthogonal to the constants.
-  void apply_scalar_pseudo_inverse(Eigen::MatrixXd& g) const {
-    g.rowwise() -= g.colwise().mean();
-    grounded.solve_in_place(g.bottomRows(m - 1));
+  void apply_scalar_pseudo_inverse(Eigen::Ref<RowMajorMatrixXd> g) const {
+    g.rowwise() -= column_means(g);
+    grounded.solve_rows_in_place(g.bottomRows(m - 1));
     g.row(0).setZero();
-    g.rowwise() -= g.colwise().mean();
+    g.rowwise() -= column_means(g);
   }
 
-  // Component k of Z as an m x k matrix (the right-hand sides of the Laplacian solve).
-  Eigen::MatrixXd component_transposed(int component) const {
-    Eigen::MatrixXd out(m, z.rows());
+  // Component c of Z transposed (m x k): the right-hand sides of the Laplacian solve, row t
+  // being Z's column 6 t + c (contiguous in Z).
+  RowMajorMatrixXd component_transposed(int component) const {
+    RowMajorMatrixXd out(m, z.rows());
     tbb::parallel_for(Eigen::Index(0), m,
                       [&](Eigen::Index t) { out.row(t) = z.col(6 * t + component).transpose(); });
     return out;
@@ -114,13 +121,15 @@ struct WoodburySolver::Impl {
   // B^-1 g = (L^2)^+ g - P_N g: (Lsc^+)^2 per component over the weight squared, minus the
   // component means (B acts as -I on the nullspace).
   Eigen::VectorXd base_inverse(const Eigen::VectorXd& g) const {
-    const Components c = components_of(g, m);
-    Eigen::MatrixXd x = c;
+    const Eigen::Map<const TetMajor> c(g.data(), m, 6);
+    RowMajorMatrixXd x = c;
     apply_scalar_pseudo_inverse(x);
     apply_scalar_pseudo_inverse(x);
     for (int j = 0; j < 6; ++j) x.col(j) /= weight[j] * weight[j];
-    x.rowwise() -= c.colwise().mean();
-    return tet_major(x);
+    x.rowwise() -= column_means(c);
+    Eigen::VectorXd out(g.size());
+    Eigen::Map<TetMajor>(out.data(), m, 6) = x;
+    return out;
   }
 
   Eigen::VectorXd woodbury(const Eigen::VectorXd& h) const;
@@ -171,8 +180,8 @@ void WoodburySolver::prepare(Eigen::MatrixXd marker_rows) {
   d.z_psi.resize(k, 6);
   const double inv_sqrt_m = 1.0 / std::sqrt(static_cast<double>(d.m));
   for (int c = 0; c < 6; ++c) {
-    Eigen::MatrixXd w = d.component_transposed(c);
-    d.z_psi.col(c) = w.colwise().sum().transpose() * inv_sqrt_m;
+    RowMajorMatrixXd w = d.component_transposed(c);
+    d.z_psi.col(c) = w.transpose() * Eigen::VectorXd::Constant(d.m, inv_sqrt_m);
     d.apply_scalar_pseudo_inverse(w);
     w /= d.weight[c];
     add_gram_upper(w, gram);
