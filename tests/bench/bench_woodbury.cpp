@@ -10,6 +10,7 @@
 #include "core/conjugate_gradient.h"
 #include "core/plastic_laplacian.h"
 #include "core/woodbury_solver.h"
+#include "tests/support/random_matrix.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +19,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <functional>
-#include <random>
 #include <vector>
 
 namespace {
@@ -36,15 +36,6 @@ double seconds_of(const std::function<void()>& work, double* cpu = nullptr) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) a(i, j) = normal(rng);
-  return a;
 }
 
 }  // namespace
@@ -72,7 +63,7 @@ int main(int argc, char** argv) {
       median(factor_times), median(factor_cpu), runs);
 
   pf::WoodburySolver solver(scalar);
-  const Eigen::VectorXd h = gaussian(6 * m, 1, 1);
+  const Eigen::VectorXd h = pf::test::gaussian_matrix(6 * m, 1, 1);
   int cg_iterations = -1;
   struct Row {
     int rows;
@@ -82,8 +73,8 @@ int main(int argc, char** argv) {
   std::vector<Row> table;
   for (const int rows : row_counts) {
     // sqrt(c) A_k J with c = 1e3 per marker and unit-size sensitivities, as in the tests.
-    const Eigen::MatrixXd z =
-        std::sqrt(1e3) * gaussian(rows, 6 * m, 100 + rows) / std::sqrt(static_cast<double>(m));
+    const Eigen::MatrixXd z = std::sqrt(1e3) * pf::test::gaussian_matrix(rows, 6 * m, 100 + rows) /
+                              std::sqrt(static_cast<double>(m));
     std::vector<double> prepare_times, solve_times, cpu_times;
     pf::WoodburySolution solution;
     for (int r = 0; r < runs; ++r) {

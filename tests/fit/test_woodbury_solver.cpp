@@ -3,6 +3,7 @@
 #include "core/box_tet_mesh.h"
 #include "core/conjugate_gradient.h"
 #include "core/plastic_laplacian.h"
+#include "tests/support/random_matrix.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -12,19 +13,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <random>
 
 namespace pf {
 namespace {
 
-Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) a(i, j) = normal(rng);
-  return a;
-}
+using test::gaussian_matrix;
 
 // Marker rows shaped like sqrt(c) A_k J (c = 1e3 for landmarks and ICP markers, 10 for
 // attachments, DESIGN.md's values in mm): a marker's sensitivity to the plastic
@@ -45,9 +38,9 @@ Eigen::MatrixXd realistic_marker_rows(Eigen::Index rows, const Mesh& mesh, unsig
     basis.row(t) << 1.0, u.x(), u.y(), u.z(), u.x() * u.x(), u.y() * u.y(), u.z() * u.z(),
         u.x() * u.y(), u.y() * u.z(), u.z() * u.x();
   }
-  const Eigen::MatrixXd coefficients = gaussian(10, 6 * rows, seed);
+  const Eigen::MatrixXd coefficients = gaussian_matrix(10, 6 * rows, seed);
   const Eigen::MatrixXd smooth = basis * coefficients;  // m x 6 rows, column 6 i + k
-  const Eigen::MatrixXd noise = gaussian(rows, 6 * m, seed + 1);
+  const Eigen::MatrixXd noise = gaussian_matrix(rows, 6 * m, seed + 1);
   Eigen::MatrixXd z(rows, 6 * m);
   for (Eigen::Index i = 0; i < rows; ++i)
     for (Eigen::Index t = 0; t < m; ++t)
@@ -80,7 +73,7 @@ TEST(WoodburySolver, BaseActsAsMinusIdentityOnTheConstantFields) {
 TEST(WoodburySolver, BaseAndItsInverseMatchTheDenseMatrices) {
   const SmallFit fit;
   const WoodburySolver solver(fit.scalar);
-  const Eigen::MatrixXd g = gaussian(6 * fit.m, 3, 7);
+  const Eigen::MatrixXd g = gaussian_matrix(6 * fit.m, 3, 7);
   const Eigen::PartialPivLU<Eigen::MatrixXd> dense(fit.base);
   for (int j = 0; j < g.cols(); ++j) {
     const Eigen::VectorXd gj = g.col(j);
@@ -104,7 +97,7 @@ TEST(WoodburySolver, RefinedSolveMatchesADenseSolveOfH) {
   ASSERT_GT(condition, 1e6) << "the test needs a realistically ill-conditioned H";
 
   solver.prepare(z);
-  const Eigen::VectorXd h = gaussian(6 * fit.m, 1, 13);
+  const Eigen::VectorXd h = gaussian_matrix(6 * fit.m, 1, 13);
   const WoodburySolution solution = solver.solve(h);
   WoodburyOptions unrefined;
   unrefined.max_refinement_steps = 0;
@@ -127,7 +120,7 @@ TEST(WoodburySolver, RefinementRecoversTheDigitsTheCapacitanceMatrixLoses) {
   const SmallFit fit;
   WoodburySolver solver(fit.scalar);
   solver.prepare(realistic_marker_rows(60, fit.mesh, 17));
-  const Eigen::VectorXd h = gaussian(6 * fit.m, 1, 19);
+  const Eigen::VectorXd h = gaussian_matrix(6 * fit.m, 1, 19);
   WoodburyOptions unrefined;
   unrefined.max_refinement_steps = 0;
   const WoodburySolution plain = solver.solve(h, unrefined);
@@ -144,7 +137,7 @@ TEST(WoodburySolver, MediumMeshAgreesWithConjugateGradients) {
   WoodburySolver solver(tet_adjacency_laplacian(mesh.tets));
   // Attachment-weight rows keep plain CG's iteration count (and the test's time) moderate.
   solver.prepare(realistic_marker_rows(45, mesh, 23, 10.0));
-  const Eigen::VectorXd h = gaussian(6 * m, 1, 29);
+  const Eigen::VectorXd h = gaussian_matrix(6 * m, 1, 29);
   const WoodburySolution solution = solver.solve(h);
   EXPECT_LE(solution.relative_residual, 1e-10);
   const ConjugateGradientResult cg = conjugate_gradient(

@@ -1,7 +1,7 @@
 # Support shared by the tests: runs of the built plasticfit-cli, each test's own output folder
 # and its files, the pf::FileError a test expects, and closed surfaces built in code.
 add_library(pf_test_support STATIC
-  cli_run.cpp test_files.cpp file_errors.cpp test_surfaces.cpp obj_text.cpp)
+  cli_run.cpp test_files.cpp file_errors.cpp test_surfaces.cpp obj_text.cpp random_matrix.cpp)
 target_include_directories(pf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pf_test_support
   PUBLIC GTest::gtest Eigen3::Eigen pf_io_common PRIVATE pf_warnings)
