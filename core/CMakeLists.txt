@@ -24,6 +24,7 @@ add_library(pf_core STATIC
   marker_rows.cpp
   mask_boundary_surface.cpp
   mesh_topology.cpp
+  openblas_kernels.cpp
   penetration_detection.cpp
   overlap_metrics.cpp
   plastic_fit.cpp

@@ -1,9 +1,11 @@
 #include "app/cli/commands.h"
+#include "core/openblas_kernels.h"
 
 #include <exception>
 #include <iostream>
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   CLI::App app{"PlasticFit command line: scans, meshes and fits without a display"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("plasticfit-cli ") + PLASTICFIT_VERSION);

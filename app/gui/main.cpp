@@ -3,6 +3,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/session/project_session.h"
 #include "app/gui/session/test_script.h"
+#include "core/openblas_kernels.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -11,6 +12,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   // VTK needs its OpenGL context format before the first window exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication application(argc, argv);

@@ -5,6 +5,7 @@
 #include "core/equilibrium_solver.h"
 #include "core/fit_defaults.h"
 #include "core/material_point.h"
+#include "core/openblas_kernels.h"
 #include "core/plastic_fit.h"
 #include "spindle_case.h"
 
@@ -15,6 +16,7 @@
 #include <random>
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int length_cells = argc > 1 ? std::atoi(argv[1]) : 36;
   const int cross_cells = argc > 2 ? std::atoi(argv[2]) : 12;
   const pf::Mesh mesh = pf::bench::spindle_mesh(length_cells, cross_cells);
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
       input.icp_targets.push_back(deformed);
     }
   }
+  std::printf("OpenBLAS kernels: %s\n", pf::openblas_core_name().c_str());
   std::printf("spindle: %d tets, %ld vertices, %zu attachments, %zu landmarks, %zu ICP markers\n",
               m, static_cast<long>(mesh.vertices.rows()), input.attachments.size(),
               input.landmarks.size(), input.icp_targets.size());

@@ -8,6 +8,7 @@
 // Marker row counts: 300 600 1300 unless given.
 #include "core/box_tet_mesh.h"
 #include "core/conjugate_gradient.h"
+#include "core/openblas_kernels.h"
 #include "core/plastic_laplacian.h"
 #include "core/woodbury_solver.h"
 #include "tests/support/random_matrix.h"
@@ -41,6 +42,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int cells = argc > 1 ? std::atoi(argv[1]) : 18;
   const int runs = argc > 2 ? std::atoi(argv[2]) : 3;
   const int full_cg_rows = argc > 3 ? std::atoi(argv[3]) : 600;
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
   const pf::Mesh mesh = pf::box_tet_mesh({cells, cells, cells}, {0, 0, 0}, {100, 100, 100});
   const Eigen::Index m = mesh.tets.rows();
   const Eigen::SparseMatrix<double> scalar = pf::tet_adjacency_laplacian(mesh.tets);
-  std::printf("mesh: %ld tets, 6m = %ld\n", static_cast<long>(m), static_cast<long>(6 * m));
+  std::printf("mesh: %ld tets, 6m = %ld; OpenBLAS kernels: %s\n", static_cast<long>(m),
+              static_cast<long>(6 * m), pf::openblas_core_name().c_str());
 
   std::vector<double> factor_times, factor_cpu(runs);
   for (int r = 0; r < runs; ++r)
