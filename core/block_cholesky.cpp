@@ -134,6 +134,42 @@ void supernodal_solve(const cholmod_factor& l, double* x, int columns, int strid
   }
 }
 
+// b := P b, row i becoming old row perm[i], in place along the cycles of perm (a fresh
+// buffer of the size of b would cost as much in page faults as the copy itself).
+void permute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
+  const Eigen::Index n = b.rows(), cols = b.cols();
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::vector<double> carry(static_cast<std::size_t>(cols));
+  for (Eigen::Index start = 0; start < n; ++start) {
+    if (done[start]) continue;
+    std::copy_n(b.row(start).data(), cols, carry.data());
+    Eigen::Index j = start;
+    for (; perm[j] != start; j = perm[j]) {
+      b.row(j) = b.row(perm[j]);
+      done[j] = 1;
+    }
+    std::copy_n(carry.data(), cols, b.row(j).data());
+    done[j] = 1;
+  }
+}
+
+// The inverse: row perm[i] becoming old row i.
+void unpermute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
+  const Eigen::Index n = b.rows(), cols = b.cols();
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::vector<double> carry(static_cast<std::size_t>(cols));
+  for (Eigen::Index start = 0; start < n; ++start) {
+    if (done[start]) continue;
+    std::copy_n(b.row(start).data(), cols, carry.data());
+    Eigen::Index j = start;
+    do {
+      j = perm[j];
+      std::swap_ranges(carry.begin(), carry.end(), b.row(j).data());
+      done[j] = 1;
+    } while (j != start);
+  }
+}
+
 }  // namespace
 
 struct BlockCholesky::Impl {
@@ -163,7 +199,7 @@ struct BlockCholesky::Impl {
   Impl& operator=(const Impl&) = delete;
 
   // y := (L L^T)^-1 y for y in the factor's row order, one block of columns per core.
-  void solve_permuted(RowMajorMatrixXd& y) const {
+  void solve_permuted(Eigen::Ref<RowMajorMatrixXd> y) const {
     const Eigen::Index cols = y.cols();
     const Eigen::Index threads = std::max(1, tbb::this_task_arena::max_concurrency());
     const Eigen::Index blocks =
@@ -173,8 +209,8 @@ struct BlockCholesky::Impl {
     tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
       const Eigen::Index first = b * width, count = std::min(width, cols - first);
       if (count <= 0) return;
-      supernodal_solve(*factor, y.data() + first, static_cast<int>(count), static_cast<int>(cols),
-                       scratch.local());
+      supernodal_solve(*factor, y.data() + first, static_cast<int>(count),
+                       static_cast<int>(y.outerStride()), scratch.local());
     });
   }
 
@@ -229,12 +265,9 @@ void BlockCholesky::solve_rows_in_place(Eigen::Ref<RowMajorMatrixXd> b) const {
   const Impl& d = *impl_;
   check_solvable(d.factorized, b.rows(), size());
   if (b.cols() == 0) return;
-  const int* perm = d.permutation();
-  const Eigen::Index n = b.rows();
-  RowMajorMatrixXd y(n, b.cols());
-  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { y.row(i) = b.row(perm[i]); });
-  d.solve_permuted(y);
-  tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) { b.row(perm[i]) = y.row(i); });
+  permute_rows(b, d.permutation());
+  d.solve_permuted(b);
+  unpermute_rows(b, d.permutation());
 }
 
 void BlockCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const {

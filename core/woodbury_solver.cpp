@@ -109,13 +109,11 @@ struct WoodburySolver::Impl {
     g.rowwise() -= column_means(g);
   }
 
-  // Component c of Z transposed (m x k): the right-hand sides of the Laplacian solve, row t
-  // being Z's column 6 t + c (contiguous in Z).
-  RowMajorMatrixXd component_transposed(int component) const {
-    RowMajorMatrixXd out(m, z.rows());
+  // Component c of Z transposed into w (m x k): the right-hand sides of the Laplacian solve,
+  // row t being Z's column 6 t + c (contiguous in Z).
+  void component_transposed(int component, RowMajorMatrixXd& w) const {
     tbb::parallel_for(Eigen::Index(0), m,
-                      [&](Eigen::Index t) { out.row(t) = z.col(6 * t + component).transpose(); });
-    return out;
+                      [&](Eigen::Index t) { w.row(t) = z.col(6 * t + component).transpose(); });
   }
 
   // B^-1 g = (L^2)^+ g - P_N g: (Lsc^+)^2 per component over the weight squared, minus the
@@ -179,8 +177,9 @@ void WoodburySolver::prepare(Eigen::MatrixXd marker_rows) {
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(k, k);
   d.z_psi.resize(k, 6);
   const double inv_sqrt_m = 1.0 / std::sqrt(static_cast<double>(d.m));
+  RowMajorMatrixXd w(d.m, k);  // one buffer for all components: fresh pages cost page faults
   for (int c = 0; c < 6; ++c) {
-    RowMajorMatrixXd w = d.component_transposed(c);
+    d.component_transposed(c, w);
     d.z_psi.col(c) = w.transpose() * Eigen::VectorXd::Constant(d.m, inv_sqrt_m);
     d.apply_scalar_pseudo_inverse(w);
     w /= d.weight[c];
