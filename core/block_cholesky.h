@@ -4,7 +4,8 @@
 // supernode gathers and scatters one row of every right-hand side per row of L, a cache line
 // per entry; here they are held row-major (the rows a supernode touches are contiguous) and
 // split into one block of columns per core. Measured on a 35k-tet Laplacian factor, 600
-// right-hand sides: 0.6 ms CPU per column against CHOLMOD's 1.5-1.8 ms.
+// right-hand sides, loaded machine: 0.6 ms CPU per column for the supernodal sweeps, ~1.3 ms
+// with the permutations and the Woodbury solver's mean removals, CHOLMOD's solve 1.5-2.3 ms.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
