@@ -8,8 +8,10 @@
 // Marker row counts: 300 600 1300 unless given.
 #include "core/box_tet_mesh.h"
 #include "core/conjugate_gradient.h"
+#include "core/openblas_kernels.h"
 #include "core/plastic_laplacian.h"
 #include "core/woodbury_solver.h"
+#include "tests/support/random_matrix.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +20,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <functional>
-#include <random>
 #include <vector>
 
 namespace {
@@ -38,18 +39,10 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) a(i, j) = normal(rng);
-  return a;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int cells = argc > 1 ? std::atoi(argv[1]) : 18;
   const int runs = argc > 2 ? std::atoi(argv[2]) : 3;
   const int full_cg_rows = argc > 3 ? std::atoi(argv[3]) : 600;
@@ -61,7 +54,8 @@ int main(int argc, char** argv) {
   const pf::Mesh mesh = pf::box_tet_mesh({cells, cells, cells}, {0, 0, 0}, {100, 100, 100});
   const Eigen::Index m = mesh.tets.rows();
   const Eigen::SparseMatrix<double> scalar = pf::tet_adjacency_laplacian(mesh.tets);
-  std::printf("mesh: %ld tets, 6m = %ld\n", static_cast<long>(m), static_cast<long>(6 * m));
+  std::printf("mesh: %ld tets, 6m = %ld; OpenBLAS kernels: %s\n", static_cast<long>(m),
+              static_cast<long>(6 * m), pf::openblas_core_name().c_str());
 
   std::vector<double> factor_times, factor_cpu(runs);
   for (int r = 0; r < runs; ++r)
@@ -72,7 +66,7 @@ int main(int argc, char** argv) {
       median(factor_times), median(factor_cpu), runs);
 
   pf::WoodburySolver solver(scalar);
-  const Eigen::VectorXd h = gaussian(6 * m, 1, 1);
+  const Eigen::VectorXd h = pf::test::gaussian_matrix(6 * m, 1, 1);
   int cg_iterations = -1;
   struct Row {
     int rows;
@@ -82,8 +76,8 @@ int main(int argc, char** argv) {
   std::vector<Row> table;
   for (const int rows : row_counts) {
     // sqrt(c) A_k J with c = 1e3 per marker and unit-size sensitivities, as in the tests.
-    const Eigen::MatrixXd z =
-        std::sqrt(1e3) * gaussian(rows, 6 * m, 100 + rows) / std::sqrt(static_cast<double>(m));
+    const Eigen::MatrixXd z = std::sqrt(1e3) * pf::test::gaussian_matrix(rows, 6 * m, 100 + rows) /
+                              std::sqrt(static_cast<double>(m));
     std::vector<double> prepare_times, solve_times, cpu_times;
     pf::WoodburySolution solution;
     for (int r = 0; r < runs; ++r) {
