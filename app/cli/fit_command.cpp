@@ -7,11 +7,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/fit_run.h"
 #include "app/cli/sigint_cancel.h"
+#include "app/fit_job/fit_input_loading.h"
 #include "app/fit_job/fit_outputs.h"
 #include "app/fit_job/marker_embedding.h"
-#include "app/fit_job/plastic_strain_input.h"
 #include "app/fit_job/project_fit_case.h"
-#include "app/fit_job/template_loading.h"
 #include "core/embedded_surface.h"
 #include "core/plastic_fit.h"
 #include "io/file_error.h"
@@ -195,18 +194,13 @@ FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_di
   const auto start = std::chrono::steady_clock::now();
   const FitOutputFiles files = prepare_fit_output_dir(output_dir);
   std::ostringstream notes;
-  Mesh tet_mesh = load_template_tet_mesh(fit_case.template_path, mesh_options, notes);
+  const FitInput input = load_fit_input(fit_case, mesh_options, notes);
   print_prefixed(prefix, notes.str());
-  Eigen::VectorXd initial_s;
-  if (!fit_case.resume_from.empty()) {
-    initial_s =
-        read_plastic_strain_field(fit_case.resume_from, tet_mesh.tets, fit_case.template_path);
-  }
   std::optional<EmbeddedSurface> high_resolution;
   if (!fit_case.high_resolution_surface.empty()) {
-    high_resolution = embed_high_resolution_surface(fit_case.high_resolution_surface, tet_mesh);
+    high_resolution =
+        embed_high_resolution_surface(fit_case.high_resolution_surface, input.tet_mesh);
   }
-  const FitInput input = fit_input(fit_case, std::move(tet_mesh), std::move(initial_s));
   std::ostringstream started;
   started << "fit: " << input.tet_mesh.tets.rows() << " tets, " << input.landmarks.size()
           << " landmarks, " << input.icp_targets.size() << " ICP markers, "
