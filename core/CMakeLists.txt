@@ -26,6 +26,7 @@ add_library(pf_core STATIC
   mesh_topology.cpp
   penetration_detection.cpp
   overlap_metrics.cpp
+  marker_frame.cpp
   plastic_fit.cpp
   plastic_laplacian.cpp
   plastic_strain.cpp

@@ -7,6 +7,7 @@
 #include "core/fit_markers.h"
 #include "core/fp_clamp.h"
 #include "core/gauss_newton_step.h"
+#include "core/marker_frame.h"
 #include "core/plastic_laplacian.h"
 #include "core/plastic_strain.h"
 #include "core/rigid_gauge.h"
@@ -480,23 +481,33 @@ class TemplateFit {
   FitResult result_;
 };
 
-// The un-attached fit runs in the template's frame: the targets are taken back by the rigid part
-// of the similarity alignment and the shapes brought forward by it. The alignment moves with
-// the scan (to round-off), so every later step is the same computation for any rigid motion of
-// the scan, and the result moves with it to round-off; in the scan's frame the fit's
-// ill-conditioned steps would amplify the solvers' tolerances into visible differences.
+// The un-attached fit runs in the template's frame, reached through the markers' own frame: the
+// targets are taken into the frame of their principal axes and snapped to a fine grid there
+// (core/marker_frame.h), so a rigidly moved scan gives the same numbers bit for bit; the
+// similarity alignment is computed from those, its rigid part takes them on into the template's
+// frame, and the shapes are brought back by both. Every step after the snap, including every
+// stopping decision, is then the same computation for any rigid motion of the scan, and the
+// result moves with it to round-off. (Without the snap, the fit's ill-conditioned steps amplify
+// the round-off of moving the targets until a stopping test ends one fit an iteration earlier.)
 FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
                          const std::function<void(const FitProgress&)>& progress,
                          const std::atomic<bool>* cancel) {
-  check_points_fix_rotation(all_targets(input), "the scan's landmarks and ICP markers");
+  const std::vector<Eigen::Vector3d> targets = all_targets(input);
+  check_points_fix_rotation(targets, "the scan's landmarks and ICP markers");
+  const RigidMotion from_markers = principal_frame(targets);
+  const RigidMotion to_markers = from_markers.inverse();
+  FitInput in_markers = input;
+  for (FitPair& l : in_markers.landmarks)
+    l.target = snapped_to_marker_grid(to_markers.apply(l.target));
+  for (Eigen::Vector3d& z : in_markers.icp_targets) z = snapped_to_marker_grid(to_markers.apply(z));
   const SimilarityTransform alignment =
-      align_template_to_markers(input.tet_mesh, input.landmarks, input.icp_targets);
-  const RigidMotion to_scan{alignment.rotation, alignment.translation};
-  const RigidMotion to_template{alignment.rotation.transpose(),
-                                -(alignment.rotation.transpose() * alignment.translation)};
-  FitInput in_template = input;
+      align_template_to_markers(in_markers.tet_mesh, in_markers.landmarks, in_markers.icp_targets);
+  const RigidMotion aligned{alignment.rotation, alignment.translation};
+  const RigidMotion to_template = aligned.inverse();
+  FitInput in_template = std::move(in_markers);
   for (FitPair& l : in_template.landmarks) l.target = to_template.apply(l.target);
   for (Eigen::Vector3d& z : in_template.icp_targets) z = to_template.apply(z);
+  const RigidMotion to_scan = from_markers.after(aligned);
   SimilarityTransform scale_only;
   scale_only.scale = alignment.scale;
   const std::function<void(const FitProgress&)> forward =
@@ -507,7 +518,9 @@ FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
                : std::function<void(const FitProgress&)>{};
   FitResult result = TemplateFit(in_template, settings, forward, cancel, scale_only).run();
   result.x = to_scan.apply(result.x);
-  result.alignment = alignment;
+  result.alignment.scale = alignment.scale;
+  result.alignment.rotation = to_scan.rotation;
+  result.alignment.translation = to_scan.translation;
   return result;
 }
 

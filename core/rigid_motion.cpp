@@ -21,6 +21,14 @@ Eigen::VectorXd RigidMotion::apply(const Eigen::VectorXd& x) const {
 
 double RigidMotion::angle() const { return Eigen::AngleAxisd(rotation).angle(); }
 
+RigidMotion RigidMotion::inverse() const {
+  return {rotation.transpose(), -(rotation.transpose() * translation)};
+}
+
+RigidMotion RigidMotion::after(const RigidMotion& first) const {
+  return {rotation * first.rotation, rotation * first.translation + translation};
+}
+
 RigidMotion best_rigid_motion(const std::vector<Eigen::Vector3d>& from,
                               const std::vector<Eigen::Vector3d>& to,
                               const std::vector<double>& weights) {

@@ -17,6 +17,10 @@ struct RigidMotion {
   Eigen::VectorXd apply(const Eigen::VectorXd& x) const;
   // The rotation angle in radians.
   double angle() const;
+  // p -> rotationᵀ (p − translation).
+  RigidMotion inverse() const;
+  // This motion after `first`: p -> apply(first.apply(p)).
+  RigidMotion after(const RigidMotion& first) const;
 };
 
 // The proper rigid motion minimising sum_i w_i |M(from_i) - to_i|^2. Throws

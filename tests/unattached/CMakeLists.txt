@@ -1,5 +1,5 @@
 pf_add_gtest(test_unattached
-  SOURCES test_rigid_gauge.cpp test_unattached_fit.cpp kidney_case.cpp
+  SOURCES test_rigid_gauge.cpp test_marker_frame.cpp test_unattached_fit.cpp kidney_case.cpp
           ../gauss_newton/fit_test_cases.cpp
   LIBS pf_core pf_test_support
   LABELS unattached)

@@ -107,51 +107,25 @@ double max_difference(const FitResult& moved, const FitResult& reference, const 
   return (moved.x - m.apply(reference.x)).cwiseAbs().maxCoeff();
 }
 
-// Every step is the same computation for a rigidly moved scan (the fit runs in the template's
-// frame), so a short fit moves with the scan to round-off.
-TEST(UnattachedFit, ARigidMotionOfTheTargetsMovesTheResultByThatMotion) {
+// The fit runs in the markers' own frame, on targets snapped to a grid there (core/marker_frame.h):
+// for a rigidly moved scan every step and every stopping decision of a whole default fit is the
+// same computation, so its vertices move with the scan to round-off.
+TEST(UnattachedFit, ARigidMotionOfTheTargetsMovesAWholeFitByThatMotion) {
   const RigidMotion m = a_rigid_motion();
-  FitSettings short_fit;
-  short_fit.max_iterations_per_stage = 2;
-  const FitResult reference = fit_attached(kidney().input, short_fit);
-  const FitResult r = fit_attached(rigidly_moved(kidney().input, m), short_fit);
-  ASSERT_EQ(r.log.size(), reference.log.size());
+  const FitResult& reference = kidney_fit();
+  const FitResult r = fit_attached(rigidly_moved(kidney().input, m), FitSettings{});
   const double size = bounding_box_diagonal(kidney().truth.vertices);
+  EXPECT_EQ(r.log.size(), reference.log.size());
+  EXPECT_EQ(r.stop_reason, reference.stop_reason);
   EXPECT_LT((r.alignment.rotation - m.rotation * reference.alignment.rotation).norm(), 1e-12);
   EXPECT_LT((r.alignment.translation - m.apply(reference.alignment.translation)).norm(),
             1e-12 * size);
   const double difference = max_difference(r, reference, m);
-  std::printf("%zu iterations: the result moves with the scan to %.2e mm (%.2e of the size)\n",
-              r.log.size(), difference, difference / size);
-  EXPECT_LT(difference, 1e-6 * size);
-}
-
-// A whole default fit: its Gauss-Newton steps (H has a condition number of 1e7-1e8) amplify
-// round-off from one iteration to the next, and the stopping test may then end it one iteration
-// earlier or later; the surface still slides tangentially there (ICP markers do not see that),
-// so vertices may differ by ~1% of the size while the shape moves with the scan within the fit's
-// own accuracy.
-TEST(UnattachedFit, AWholeFitMovesWithTheScanWithinItsAccuracy) {
-  const RigidMotion m = a_rigid_motion();
-  const FitResult r = fit_attached(rigidly_moved(kidney().input, m), FitSettings{});
-  const double size = bounding_box_diagonal(kidney().truth.vertices);
-  SurfaceClosestPoints moved_reference(kidney().template_mesh);
-  moved_reference.update(m.apply(kidney_fit().x));
-  double mean = 0, worst = 0;
-  const std::vector<int> surface = test::boundary_vertices(kidney().template_mesh);
-  for (const int v : surface) {
-    const double d = moved_reference.closest(r.x.segment<3>(3 * v)).distance;
-    mean += d / static_cast<double>(surface.size());
-    worst = std::max(worst, d);
-  }
   std::printf(
-      "whole fit (%zu and %zu iterations): vertices move with the scan to %.2e mm "
-      "(%.2e of the size); the surface to mean %.2e mm, max %.2e mm\n",
-      r.log.size(), kidney_fit().log.size(), max_difference(r, kidney_fit(), m),
-      max_difference(r, kidney_fit(), m) / size, mean, worst);
-  EXPECT_LT(mean, 0.1);
-  EXPECT_LT(worst, 1.0);
-  EXPECT_LT(max_difference(r, kidney_fit(), m), 0.05 * size);
+      "whole fit (%zu iterations): the vertices move with the scan to %.2e mm (%.2e of "
+      "the size)\n",
+      r.log.size(), difference, difference / size);
+  EXPECT_LT(difference, 1e-6 * size);
   EXPECT_LE(r.after.max(r.after.icp), 1.3);
 }
 
