@@ -323,6 +323,7 @@ class TemplateFit {
     const Tetrahedra& tets = model_.tets();
     const double current = objective(terms, x_, s_);
     objective_ = current;
+    if (iteration == 1) best_ = {current, x_, s_, 0};
     if (!linearization_->linearize(x_, s_)) {
       result_.diverged = true;
       result_.stop_reason = "the stiffness matrix at the equilibrium is not positive definite";
@@ -410,6 +411,7 @@ class TemplateFit {
     if (gauge_) rigid_step(stage);
     log.objective = objective_;
     log.errors = errors_at(x_);
+    log.relinearized_objective = objective(terms_of(stage), x_, s_);
     log.seconds = seconds_since(start);
     result_.log.push_back(log);
     if (progress_) progress_(FitProgress{result_.log.back(), x_});
@@ -429,6 +431,10 @@ class TemplateFit {
       return false;
     }
     if (iteration == 1) stage_start_objective_ = current;
+    if (stalls(log.relinearized_objective)) {
+      result_.stop_reason = "the objective stalls";
+      return false;
+    }
     // The stages before the last only guide the fit: they end at a looser tolerance.
     const double tolerance = settings_.stage_relative_decrease_stop * stage_start_objective_ *
                              (stage.last ? 1.0 : kGuideStageLooseness);
@@ -437,6 +443,25 @@ class TemplateFit {
       return false;
     }
     return true;
+  }
+
+  // Counts an iterate that does not lower the stage's best (relinearized) objective by
+  // stall_relative_decrease of it, and keeps the best one; true once stall_iterations such
+  // iterates came in a row.
+  bool stalls(double relinearized) {
+    if (relinearized < (1.0 - settings_.stall_relative_decrease) * best_.objective) {
+      best_ = {relinearized, x_, s_, 0};
+      return false;
+    }
+    if (relinearized < best_.objective) best_ = {relinearized, x_, s_, best_.stalled};
+    return ++best_.stalled >= settings_.stall_iterations;
+  }
+
+  void restore_best() {
+    x_ = best_.x;
+    s_ = best_.s;
+    objective_ = best_.objective;
+    if (gauge_) frame_ = gauge_->frame_of(x_);
   }
 
   // Returns false when the whole fit must stop (cancel, divergence, ICP target met).
@@ -449,8 +474,14 @@ class TemplateFit {
         result_.stop_reason = "cancelled";
         return false;
       }
-      if (!iterate(stage, i, go_on)) return go_on;
+      if (!iterate(stage, i, go_on)) {
+        // A converged stage ends on its best iterate; a cancelled, diverged or finished
+        // (ICP target met) fit keeps its last one.
+        if (go_on) restore_best();
+        return go_on;
+      }
     }
+    restore_best();
     result_.stop_reason = "iteration cap reached";
     return true;
   }
@@ -476,6 +507,11 @@ class TemplateFit {
   Eigen::VectorXd x_, s_;
   double objective_ = 0.0;
   double stage_start_objective_ = 0.0;
+  struct Best {
+    double objective = std::numeric_limits<double>::infinity();  // relinearized
+    Eigen::VectorXd x, s;
+    int stalled = 0;  // iterates in a row that did not lower it enough
+  } best_;
   double woodbury_seconds_ = 0.0, line_search_seconds_ = 0.0, closest_seconds_ = 0.0,
          gauge_seconds_ = 0.0;
   FitResult result_;

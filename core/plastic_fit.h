@@ -52,6 +52,11 @@ struct FitSettings {
   // A stage has converged when one iteration lowers its objective by less than this fraction
   // of the stage's first objective (100x looser for the guiding stages before the last).
   double stage_relative_decrease_stop = 1e-5;
+  // A stage has also converged when its relinearized objective has not fallen below its best by
+  // stall_relative_decrease of it for stall_iterations iterations in a row (markers on a voxel
+  // staircase: the fit circles at the data's accuracy); it then returns its best iterate.
+  int stall_iterations = 4;
+  double stall_relative_decrease = 1e-3;
   double fp_eigenvalue_floor = 0.01;
 };
 
@@ -64,7 +69,10 @@ struct MarkerErrors {
 struct FitIteration {
   std::string stage;
   int iteration = 0;
-  double objective = 0;
+  double objective = 0;  // after the line search, with this iteration's ICP closest points
+  // At the new iterate with its own closest points (what the next iteration starts from): ICP
+  // markers' new closest points can raise it above `objective`. The stall test uses this one.
+  double relinearized_objective = 0;
   double eta = 0;
   int line_search_evaluations = 0;
   int clamped_tets = 0;
@@ -90,7 +98,7 @@ struct FitResult {
   FitSettings settings;  // those the fit ran with, the derived weights and ICP stop resolved
   double objective = 0;  // of the returned iterate, in its stage's terms
   int clamp_events = 0;
-  std::string stop_reason;  // "max ICP error reached", "step below eta_stop", ...
+  std::string stop_reason;  // "max ICP error reached", "step below eta_stop", "stalls", ...
   bool cancelled = false;
   bool diverged = false;  // best shape kept and returned anyway
 };
@@ -102,8 +110,9 @@ struct FitResult {
 // fit starts there and runs only the last two stages (landmarks, then ICP).
 // Throws std::invalid_argument for unusable input (no tets, markers outside the template, one
 // or two attachments or attachments on one line; without attachments: fewer than 4 markers or
-// markers on one plane, landmarks whose best fit is a mirror image). Never returns a shape
-// silently worse than the best one seen: on cancel or divergence it returns the best iterate.
+// markers on one plane, landmarks whose best fit is a mirror image). A stage that converges,
+// stalls or reaches its iteration cap ends on its best iterate (by the relinearized objective);
+// on cancel or divergence the fit returns its last accepted iterate, never a failed one.
 // (The name is historical: it fits attached and un-attached templates alike.)
 FitResult fit_attached(const FitInput& input, const FitSettings& settings,
                        const std::function<void(const FitProgress&)>& progress = {},

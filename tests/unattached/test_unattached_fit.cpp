@@ -23,9 +23,11 @@ void print_fit(const char* name, const FitResult& r) {
   std::printf("%s: %zu iterations, stop: %s\n", name, r.log.size(), r.stop_reason.c_str());
   for (const FitIteration& i : r.log)
     std::printf(
-        "    %-24s %2d objective %.6g eta %.3f evals %d ICP mean %.3f max %.3f LM max %.3f\n",
-        i.stage.c_str(), i.iteration, i.objective, i.eta, i.line_search_evaluations,
-        i.errors.mean(i.errors.icp), i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks));
+        "    %-24s %2d objective %.6g (relinearized %.6g) eta %.3f evals %d clamped %d ICP mean "
+        "%.3f max %.3f LM max %.3f\n",
+        i.stage.c_str(), i.iteration, i.objective, i.relinearized_objective, i.eta,
+        i.line_search_evaluations, i.clamped_tets, i.errors.mean(i.errors.icp),
+        i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks));
   const MarkerErrors& b = r.before;
   const MarkerErrors& e = r.after;
   std::printf("  before (similarity alignment): ICP %.3f/%.3f mm, landmarks %.3f/%.3f mm\n",
