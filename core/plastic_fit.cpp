@@ -7,6 +7,7 @@
 #include "core/fit_markers.h"
 #include "core/fp_clamp.h"
 #include "core/gauss_newton_step.h"
+#include "core/marker_frame.h"
 #include "core/plastic_laplacian.h"
 #include "core/plastic_strain.h"
 #include "core/rigid_gauge.h"
@@ -322,6 +323,7 @@ class TemplateFit {
     const Tetrahedra& tets = model_.tets();
     const double current = objective(terms, x_, s_);
     objective_ = current;
+    if (iteration == 1) best_ = {current, x_, s_, 0};
     if (!linearization_->linearize(x_, s_)) {
       result_.diverged = true;
       result_.stop_reason = "the stiffness matrix at the equilibrium is not positive definite";
@@ -409,6 +411,7 @@ class TemplateFit {
     if (gauge_) rigid_step(stage);
     log.objective = objective_;
     log.errors = errors_at(x_);
+    log.relinearized_objective = objective(terms_of(stage), x_, s_);
     log.seconds = seconds_since(start);
     result_.log.push_back(log);
     if (progress_) progress_(FitProgress{result_.log.back(), x_});
@@ -428,6 +431,10 @@ class TemplateFit {
       return false;
     }
     if (iteration == 1) stage_start_objective_ = current;
+    if (stalls(log.relinearized_objective)) {
+      result_.stop_reason = "the objective stalls";
+      return false;
+    }
     // The stages before the last only guide the fit: they end at a looser tolerance.
     const double tolerance = settings_.stage_relative_decrease_stop * stage_start_objective_ *
                              (stage.last ? 1.0 : kGuideStageLooseness);
@@ -436,6 +443,25 @@ class TemplateFit {
       return false;
     }
     return true;
+  }
+
+  // Counts an iterate that does not lower the stage's best (relinearized) objective by
+  // stall_relative_decrease of it, and keeps the best one; true once stall_iterations such
+  // iterates came in a row.
+  bool stalls(double relinearized) {
+    if (relinearized < (1.0 - settings_.stall_relative_decrease) * best_.objective) {
+      best_ = {relinearized, x_, s_, 0};
+      return false;
+    }
+    if (relinearized < best_.objective) best_ = {relinearized, x_, s_, best_.stalled};
+    return ++best_.stalled >= settings_.stall_iterations;
+  }
+
+  void restore_best() {
+    x_ = best_.x;
+    s_ = best_.s;
+    objective_ = best_.objective;
+    if (gauge_) frame_ = gauge_->frame_of(x_);
   }
 
   // Returns false when the whole fit must stop (cancel, divergence, ICP target met).
@@ -448,8 +474,14 @@ class TemplateFit {
         result_.stop_reason = "cancelled";
         return false;
       }
-      if (!iterate(stage, i, go_on)) return go_on;
+      if (!iterate(stage, i, go_on)) {
+        // A converged stage ends on its best iterate; a cancelled, diverged or finished
+        // (ICP target met) fit keeps its last one.
+        if (go_on) restore_best();
+        return go_on;
+      }
     }
+    restore_best();
     result_.stop_reason = "iteration cap reached";
     return true;
   }
@@ -475,28 +507,43 @@ class TemplateFit {
   Eigen::VectorXd x_, s_;
   double objective_ = 0.0;
   double stage_start_objective_ = 0.0;
+  struct Best {
+    double objective = std::numeric_limits<double>::infinity();  // relinearized
+    Eigen::VectorXd x, s;
+    int stalled = 0;  // iterates in a row that did not lower it enough
+  } best_;
   double woodbury_seconds_ = 0.0, line_search_seconds_ = 0.0, closest_seconds_ = 0.0,
          gauge_seconds_ = 0.0;
   FitResult result_;
 };
 
-// The un-attached fit runs in the template's frame: the targets are taken back by the rigid part
-// of the similarity alignment and the shapes brought forward by it. The alignment moves with
-// the scan (to round-off), so every later step is the same computation for any rigid motion of
-// the scan, and the result moves with it to round-off; in the scan's frame the fit's
-// ill-conditioned steps would amplify the solvers' tolerances into visible differences.
+// The un-attached fit runs in the template's frame, reached through the markers' own frame: the
+// targets are taken into the frame of their principal axes and snapped to a fine grid there
+// (core/marker_frame.h), so a rigidly moved scan gives the same numbers bit for bit; the
+// similarity alignment is computed from those, its rigid part takes them on into the template's
+// frame, and the shapes are brought back by both. Every step after the snap, including every
+// stopping decision, is then the same computation for any rigid motion of the scan, and the
+// result moves with it to round-off. (Without the snap, the fit's ill-conditioned steps amplify
+// the round-off of moving the targets until a stopping test ends one fit an iteration earlier.)
 FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
                          const std::function<void(const FitProgress&)>& progress,
                          const std::atomic<bool>* cancel) {
-  check_points_fix_rotation(all_targets(input), "the scan's landmarks and ICP markers");
+  const std::vector<Eigen::Vector3d> targets = all_targets(input);
+  check_points_fix_rotation(targets, "the scan's landmarks and ICP markers");
+  const RigidMotion from_markers = principal_frame(targets);
+  const RigidMotion to_markers = from_markers.inverse();
+  FitInput in_markers = input;
+  for (FitPair& l : in_markers.landmarks)
+    l.target = snapped_to_marker_grid(to_markers.apply(l.target));
+  for (Eigen::Vector3d& z : in_markers.icp_targets) z = snapped_to_marker_grid(to_markers.apply(z));
   const SimilarityTransform alignment =
-      align_template_to_markers(input.tet_mesh, input.landmarks, input.icp_targets);
-  const RigidMotion to_scan{alignment.rotation, alignment.translation};
-  const RigidMotion to_template{alignment.rotation.transpose(),
-                                -(alignment.rotation.transpose() * alignment.translation)};
-  FitInput in_template = input;
+      align_template_to_markers(in_markers.tet_mesh, in_markers.landmarks, in_markers.icp_targets);
+  const RigidMotion aligned{alignment.rotation, alignment.translation};
+  const RigidMotion to_template = aligned.inverse();
+  FitInput in_template = std::move(in_markers);
   for (FitPair& l : in_template.landmarks) l.target = to_template.apply(l.target);
   for (Eigen::Vector3d& z : in_template.icp_targets) z = to_template.apply(z);
+  const RigidMotion to_scan = from_markers.after(aligned);
   SimilarityTransform scale_only;
   scale_only.scale = alignment.scale;
   const std::function<void(const FitProgress&)> forward =
@@ -507,7 +554,9 @@ FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
                : std::function<void(const FitProgress&)>{};
   FitResult result = TemplateFit(in_template, settings, forward, cancel, scale_only).run();
   result.x = to_scan.apply(result.x);
-  result.alignment = alignment;
+  result.alignment.scale = alignment.scale;
+  result.alignment.rotation = to_scan.rotation;
+  result.alignment.translation = to_scan.translation;
   return result;
 }
 
