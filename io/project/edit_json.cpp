@@ -96,19 +96,29 @@ json edit_json(const ProjectEdit& edit, const std::filesystem::path& dir) {
       [&](const auto& e) -> json {
         using E = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<E, InsertMarker> || std::is_same_v<E, ReplaceMarker>) {
-          return {{"edit", std::is_same_v<E, InsertMarker> ? "insert_marker" : "replace_marker"},
-                  {"organ", e.organ},
-                  {"kind", kind_text(e.kind)},
-                  {"index", e.index},
-                  {"marker", marker_json(e.marker)}};
+          json object = {
+              {"edit", std::is_same_v<E, InsertMarker> ? "insert_marker" : "replace_marker"},
+              {"organ", e.organ},
+              {"kind", kind_text(e.kind)},
+              {"index", e.index},
+              {"marker", marker_json(e.marker)}};
+          if (e.bone_vertex.known()) {
+            object["bone_vertex"] = {{"bone", e.bone_vertex.bone},
+                                     {"vertex", e.bone_vertex.vertex}};
+          }
+          return object;
         } else if constexpr (std::is_same_v<E, RemoveMarker>) {
           return {{"edit", "remove_marker"},
                   {"organ", e.organ},
                   {"kind", kind_text(e.kind)},
                   {"index", e.index}};
         } else if constexpr (std::is_same_v<E, SetMarkers>) {
-          return {
+          json object = {
               {"edit", "set_markers"}, {"organ", e.organ}, {"markers", marker_set_json(e.markers)}};
+          if (!e.attachment_bone_vertices.empty()) {
+            object["attachment_bone_vertices"] = bone_vertices_json(e.attachment_bone_vertices);
+          }
+          return object;
         } else if constexpr (std::is_same_v<E, SetOrganSettings>) {
           return {{"edit", "set_settings"},
                   {"organ", e.organ},
@@ -132,15 +142,25 @@ ProjectEdit edit_from_json(const json& object, const std::filesystem::path& dir)
     const MarkerKind kind = kind_from(object.at("kind"));
     const auto index = object.at("index").get<std::size_t>();
     const Marker marker = marker_from(object.at("marker"));
-    if (edit == "insert_marker") return InsertMarker{organ, kind, index, marker};
-    return ReplaceMarker{organ, kind, index, marker};
+    BoneVertex bone_vertex;
+    if (const auto it = object.find("bone_vertex"); it != object.end()) {
+      bone_vertex = {it->at("bone").get<std::string>(), it->at("vertex").get<int>()};
+    }
+    if (edit == "insert_marker") return InsertMarker{organ, kind, index, marker, bone_vertex};
+    return ReplaceMarker{organ, kind, index, marker, bone_vertex};
   }
   if (edit == "remove_marker") {
     return RemoveMarker{object.at("organ").get<std::string>(), kind_from(object.at("kind")),
                         object.at("index").get<std::size_t>()};
   }
   if (edit == "set_markers") {
-    return SetMarkers{object.at("organ").get<std::string>(), marker_set_from(object.at("markers"))};
+    SetMarkers set{
+        object.at("organ").get<std::string>(), marker_set_from(object.at("markers")), {}};
+    if (const auto it = object.find("attachment_bone_vertices"); it != object.end()) {
+      set.attachment_bone_vertices =
+          bone_vertices_from_json(*it, "attachment_bone_vertices", "journal");
+    }
+    return set;
   }
   if (edit == "set_settings") {
     SetOrganSettings set{object.at("organ").get<std::string>(), {}};
@@ -155,7 +175,14 @@ ProjectEdit edit_from_json(const json& object, const std::filesystem::path& dir)
                                   std::to_string(set.project.organs.size()) + " organs");
     }
     for (std::size_t i = 0; i < markers.size(); ++i) {
-      set.project.organs[i].markers = marker_set_from(markers[i]);
+      Organ& organ = set.project.organs[i];
+      organ.markers = marker_set_from(markers[i]);
+      const std::size_t vertices = organ.attachment_bone_vertices.size();
+      if (vertices > 0 && vertices != organ.markers.attachments.size()) {
+        throw std::invalid_argument("bone vertices for " + std::to_string(vertices) +
+                                    " attachments, organ '" + organ.name + "' has " +
+                                    std::to_string(organ.markers.attachments.size()));
+      }
     }
     return set;
   }

@@ -117,6 +117,16 @@ Project read_project(const std::string& path, std::vector<std::string>& warnings
     if (!files.attachments.empty()) {
       read_marker_kind(files.attachments, "attachments", organ.markers, warnings);
     }
+    const std::size_t vertices = organ.attachment_bone_vertices.size();
+    if (vertices > 0 && vertices != organ.markers.attachments.size()) {
+      warnings.push_back(path + ": warning: organ '" + organ.name + "' names bone vertices for " +
+                         std::to_string(vertices) + " attachments, but its attachments file " +
+                         files.attachments + " holds " +
+                         std::to_string(organ.markers.attachments.size()) +
+                         " (edited elsewhere?): its attachments are kept without their bone "
+                         "vertices, so a patient bone no longer moves them");
+      organ.attachment_bone_vertices.clear();
+    }
     for (std::string* result :
          {&organ.result.surface, &organ.result.tet_mesh, &organ.result.report}) {
       if (!result->empty() && !exists(*result)) {

@@ -11,6 +11,8 @@
 //         "markers": { "landmarks": "biceps.landmarks.mrk.json",          // each optional
 //                      "icp": "biceps.icp.mrk.json",
 //                      "attachments": "biceps.attachments.mrk.json" },
+//         "attachment_bone_vertices": [                                    // optional
+//           { "bone": "humerus", "vertices": [812, 813, 840] } ],
 //         "settings": { "alpha": 1000, ... },                              // optional
 //         "result": { "surface": "results/biceps/result.obj",              // optional
 //                     "tet_mesh": "results/biceps/result.vtu",
@@ -51,6 +53,19 @@ struct OrganMarkerFiles {
   std::string landmarks, icp, attachments;
 };
 
+// The bone vertex an attachment was painted on: vertex `vertex` of the bone named `bone`, whose
+// patient mesh (same vertex order) gives the attachment's target. vertex -1: not known (an
+// attachment read from a marker file alone).
+struct BoneVertex {
+  std::string bone;
+  int vertex = -1;
+
+  bool known() const { return vertex >= 0; }
+  bool operator==(const BoneVertex& other) const {
+    return bone == other.bone && vertex == other.vertex;
+  }
+};
+
 // The files of the organ's last fit (as `fit` writes them); empty: none.
 struct OrganResult {
   std::string surface, tet_mesh, report;
@@ -61,6 +76,10 @@ struct Organ {
   std::string template_path;
   OrganMarkerFiles marker_files;
   MarkerSet markers;  // read from and written to marker_files
+  // One per attachment, in the order of markers.attachments; empty when none is known. In the
+  // project file as runs of consecutive attachments on one bone ("attachment_bone_vertices"),
+  // since the .mrk.json files have no place for it.
+  std::vector<BoneVertex> attachment_bone_vertices;
   FitSettings settings;
   OrganResult result;
   std::array<std::uint8_t, 3> color{200, 80, 80};  // sRGB, "#rrggbb" in the file
@@ -92,7 +111,8 @@ std::string organ_file_stem(const std::string& name);
 // unknown key, two organs with one name, a broken marker file (naming that file), and named
 // input files that do not exist (the scan, templates, marker files, bone meshes: all listed in
 // one message). A missing result file is no error (results are re-made by fitting): it is
-// dropped from the organ with a line in `warnings`.
+// dropped from the organ with a line in `warnings`; so are bone vertices that do not match the
+// attachments file (edited elsewhere since): the attachments stay, without their bone vertices.
 Project read_project(const std::string& path, std::vector<std::string>& warnings);
 Project read_project(const std::string& path);  // warnings to std::cerr
 

@@ -51,9 +51,18 @@ void check_marker(MarkerKind kind, const Marker& marker) {
   }
 }
 
-// Inserts (`replace` false) or replaces marker `index` of `kind`.
+void check_bone_vertices(const Organ& organ, const MarkerSet& markers,
+                         const std::vector<BoneVertex>& vertices) {
+  if (vertices.empty() || vertices.size() == markers.attachments.size()) return;
+  throw std::invalid_argument("bone vertices for " + std::to_string(vertices.size()) +
+                              " attachments, but organ '" + organ.name + "' gets " +
+                              std::to_string(markers.attachments.size()));
+}
+
+// Inserts (`replace` false) or replaces marker `index` of `kind`; an attachment's bone vertex
+// with it, keeping one per attachment once any is known.
 void put_marker(Organ& organ, MarkerKind kind, std::size_t index, const Marker& marker,
-                bool replace) {
+                const BoneVertex& bone_vertex, bool replace) {
   check_marker(kind, marker);
   require_index(organ, kind, index, !replace);
   const auto put = [&](auto& list, const auto& value) {
@@ -63,6 +72,11 @@ void put_marker(Organ& organ, MarkerKind kind, std::size_t index, const Marker& 
       list.insert(list.begin() + static_cast<std::ptrdiff_t>(index), value);
     }
   };
+  if (kind == MarkerKind::attachment &&
+      (bone_vertex.known() || !organ.attachment_bone_vertices.empty())) {
+    organ.attachment_bone_vertices.resize(organ.markers.attachments.size());
+    put(organ.attachment_bone_vertices, bone_vertex);
+  }
   if (kind == MarkerKind::icp) {
     put(organ.markers.icp, std::get<MarkerPoint>(marker));
   } else {
@@ -81,9 +95,9 @@ void apply_edit(Project& project, const ProjectEdit& edit) {
         } else {
           Organ& organ = project.organ(e.organ);
           if constexpr (std::is_same_v<E, InsertMarker>) {
-            put_marker(organ, e.kind, e.index, e.marker, false);
+            put_marker(organ, e.kind, e.index, e.marker, e.bone_vertex, false);
           } else if constexpr (std::is_same_v<E, ReplaceMarker>) {
-            put_marker(organ, e.kind, e.index, e.marker, true);
+            put_marker(organ, e.kind, e.index, e.marker, e.bone_vertex, true);
           } else if constexpr (std::is_same_v<E, RemoveMarker>) {
             require_index(organ, e.kind, e.index, false);
             const auto at = static_cast<std::ptrdiff_t>(e.index);
@@ -93,8 +107,14 @@ void apply_edit(Project& project, const ProjectEdit& edit) {
               auto& list = pairs_of(organ.markers, e.kind);
               list.erase(list.begin() + at);
             }
+            auto& vertices = organ.attachment_bone_vertices;
+            if (e.kind == MarkerKind::attachment && !vertices.empty()) {
+              vertices.erase(vertices.begin() + at);
+            }
           } else if constexpr (std::is_same_v<E, SetMarkers>) {
+            check_bone_vertices(organ, e.markers, e.attachment_bone_vertices);
             organ.markers = e.markers;
+            organ.attachment_bone_vertices = e.attachment_bone_vertices;
           } else {
             organ.settings = e.settings;
           }

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace pf {
 
@@ -18,12 +19,14 @@ const char* marker_kind_name(MarkerKind kind);  // "landmark", "ICP marker", "at
 using Marker = std::variant<MarkerPoint, MarkerPair>;
 
 // Placed (or pasted, or a delete undone): `marker` becomes number `index` of its kind, the ones
-// from there on move up by one.
+// from there on move up by one. An attachment brings its bone vertex (Organ's
+// attachment_bone_vertices).
 struct InsertMarker {
   std::string organ;
   MarkerKind kind = MarkerKind::icp;
   std::size_t index = 0;
   Marker marker;
+  BoneVertex bone_vertex;
 };
 
 // Moved, renamed, locked or unlocked: marker `index` of its kind becomes `marker`.
@@ -32,6 +35,7 @@ struct ReplaceMarker {
   MarkerKind kind = MarkerKind::icp;
   std::size_t index = 0;
   Marker marker;
+  BoneVertex bone_vertex;
 };
 
 struct RemoveMarker {
@@ -44,6 +48,7 @@ struct RemoveMarker {
 struct SetMarkers {
   std::string organ;
   MarkerSet markers;
+  std::vector<BoneVertex> attachment_bone_vertices;  // as in Organ
 };
 
 struct SetOrganSettings {
@@ -60,8 +65,8 @@ using ProjectEdit = std::variant<InsertMarker, ReplaceMarker, RemoveMarker, SetM
                                  SetOrganSettings, SetProject>;
 
 // Applies `edit` to `project`. Throws std::invalid_argument (and leaves `project` as it was)
-// for an organ that is not there, an index out of range, or an ICP marker given as a pair or a
-// landmark/attachment as a point.
+// for an organ that is not there, an index out of range, an ICP marker given as a pair or a
+// landmark/attachment as a point, or bone vertices for another number of attachments.
 void apply_edit(Project& project, const ProjectEdit& edit);
 
 }  // namespace pf

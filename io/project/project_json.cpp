@@ -3,8 +3,10 @@
 #include "io/file_error.h"
 #include "io/fit_case/fit_settings_json.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 #include <vector>
 
 namespace pf {
@@ -73,6 +75,15 @@ class Fields {
     return value->get<bool>();
   }
 
+  int integer(const json& value, const std::string& where) const {
+    if (!value.is_number_integer() || value.get<long long>() < -1 ||
+        value.get<long long>() > std::numeric_limits<int>::max()) {
+      throw FileError(
+          file_, "'" + where + "' must be a vertex number (-1: not known), not " + value.dump());
+    }
+    return value.get<int>();
+  }
+
   const json& array(const char* key, bool needed) const {
     static const json empty = json::array();
     const json* value = needed ? &required(key) : optional(key);
@@ -116,8 +127,9 @@ std::array<std::uint8_t, 3> parse_color(const std::string& text, const std::stri
 
 Organ read_organ(const json& value, const std::string& where, const fs::path& dir,
                  const std::string& file) {
-  const Fields fields(value, where, file,
-                      {"name", "template", "markers", "settings", "result", "color"});
+  const Fields fields(
+      value, where, file,
+      {"name", "template", "markers", "attachment_bone_vertices", "settings", "result", "color"});
   Organ organ;
   organ.name = fields.text("name", true);
   organ.template_path = fields.path("template", true, dir);
@@ -126,6 +138,11 @@ Organ read_organ(const json& value, const std::string& where, const fs::path& di
                        {"landmarks", "icp", "attachments"});
     organ.marker_files = {files.path("landmarks", false, dir), files.path("icp", false, dir),
                           files.path("attachments", false, dir)};
+  }
+  if (fields.optional("attachment_bone_vertices")) {
+    organ.attachment_bone_vertices =
+        bone_vertices_from_json(fields.array("attachment_bone_vertices", true),
+                                fields.place("attachment_bone_vertices"), file);
   }
   if (const json* settings = fields.optional("settings")) {
     read_fit_settings(*settings, file, organ.settings);
@@ -173,6 +190,32 @@ std::string portable_path(const std::string& path, const fs::path& dir) {
   return relative.empty() ? target.string() : relative.generic_string();
 }
 
+json bone_vertices_json(const std::vector<BoneVertex>& vertices) {
+  json runs = json::array();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (i == 0 || vertices[i].bone != vertices[i - 1].bone) {
+      runs.push_back({{"bone", vertices[i].bone}, {"vertices", json::array()}});
+    }
+    runs.back()["vertices"].push_back(vertices[i].vertex);
+  }
+  return runs;
+}
+
+std::vector<BoneVertex> bone_vertices_from_json(const json& runs, const std::string& where,
+                                                const std::string& file) {
+  if (!runs.is_array()) throw FileError(file, "'" + where + "' must be a list, not " + runs.dump());
+  std::vector<BoneVertex> vertices;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::string run_where = where + "[" + std::to_string(r) + "]";
+    const Fields run(runs[r], run_where, file, {"bone", "vertices"});
+    const std::string bone = run.text("bone", false);
+    for (const json& vertex : run.array("vertices", true)) {
+      vertices.push_back({bone, run.integer(vertex, run.place("vertices"))});
+    }
+  }
+  return vertices;
+}
+
 json project_json(const Project& project, const fs::path& dir) {
   json root = {{"format", kFormatName}, {"version", kProjectFormatVersion}};
   if (!project.scan.path.empty()) {
@@ -190,6 +233,11 @@ json project_json(const Project& project, const fs::path& dir) {
     put_path(markers, "icp", organ.marker_files.icp, dir);
     put_path(markers, "attachments", organ.marker_files.attachments, dir);
     if (!markers.empty()) item["markers"] = markers;
+    const auto& bone_vertices = organ.attachment_bone_vertices;
+    if (std::any_of(bone_vertices.begin(), bone_vertices.end(),
+                    [](const BoneVertex& v) { return v.known(); })) {
+      item["attachment_bone_vertices"] = bone_vertices_json(bone_vertices);
+    }
     item["settings"] = fit_settings_json(organ.settings);
     json result = json::object();
     put_path(result, "surface", organ.result.surface, dir);

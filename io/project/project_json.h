@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace pf {
 
@@ -18,6 +19,13 @@ nlohmann::ordered_json project_json(const Project& project, const std::filesyste
 // types only, not whether the named files exist. Throws pf::FileError naming `file`.
 Project project_from_json(const nlohmann::ordered_json& root, const std::filesystem::path& dir,
                           const std::string& file);
+
+// An organ's attachment bone vertices as the file holds them: runs of consecutive attachments
+// on one bone, [{"bone": "humerus", "vertices": [812, 813]}, ...] (-1: a vertex not known).
+nlohmann::ordered_json bone_vertices_json(const std::vector<BoneVertex>& vertices);
+// Throws pf::FileError naming `file` and `where` for anything else.
+std::vector<BoneVertex> bone_vertices_from_json(const nlohmann::ordered_json& runs,
+                                                const std::string& where, const std::string& file);
 
 // `path` relative to `dir` unless they share nothing but the root; absolute in, as written out.
 std::string portable_path(const std::string& path, const std::filesystem::path& dir);

@@ -249,59 +249,23 @@ class GuiMarkingTest : public QObject {
 
   void attachments_are_painted_on_a_bone_in_3d() {
     const int organ = tools()->activeOrgan();
-    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
     const QString folder = fresh_dir("bone");
-    // Above the axial plane and left of the sagittal one: in full view of the 3D camera.
-    const Mesh bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 25), 10.0);
-    Mesh patient = bone;
-    patient.vertices.col(2).array() += 5.0;
-    write_mesh((folder + "/femur.ply").toStdString(), bone);
-    write_mesh((folder + "/femur_patient.ply").toStdString(), patient);
-    QVERIFY(window_->marking()->openBoneMesh(folder + "/femur.ply"));
-    QCOMPARE(document()->organCount(), 1);  // a bone is no organ
-    QTest::qWait(100);
-
-    tools()->setTool(MarkingTool::Attachment);
-    VolumeView3D* view = window_->views()->view3D();
-    Eigen::Vector3d near_point, far_point;
-    view->rayAtPosition(QPoint(view->renderArea()->width() / 2, view->renderArea()->height() / 2),
-                        &near_point, &far_point);
-    const Eigen::Vector3d toward_camera = (near_point - far_point).normalized();
-    int front = 0;
-    for (int v = 1; v < bone.vertices.rows(); ++v)
-      if (bone.vertices.row(v).dot(toward_camera) > bone.vertices.row(front).dot(toward_camera))
-        front = v;
-    const QPoint at = view->positionOfLps(bone.vertices.row(front).transpose());
-    left_click(view->renderArea(), at);
-    shot("attachments_painted");
-
-    // Expected: the bone's vertices within the brush radius of the surface point clicked.
-    int bone_index = -1;
-    for (int m = 0; m < scene()->meshCount(); ++m)
-      if (scene()->meshName(m) == "femur.ply") bone_index = m;
-    QVERIFY(bone_index >= 0);
-    const SurfacePicker picker(scene()->meshSurface(bone_index));
-    view->rayAtPosition(at, &near_point, &far_point);
-    const auto hit = picker.firstHit(near_point, far_point);
-    QVERIFY(hit.has_value());
-    const std::vector<int> expected = picker.verticesWithin(hit->point, tools()->brushRadius());
-    QVERIFY(expected.size() >= 3);
+    const PaintedBone painted = paintBone(folder);
+    const std::vector<int>& expected = painted.vertices;
     const auto& attachments = document()->markers(organ, MarkerKind::attachment);
     QCOMPARE(attachments.size(), expected.size());
     for (std::size_t k = 0; k < expected.size(); ++k) {
       QCOMPARE(attachments[k].bone, std::string("femur.ply"));
       QCOMPARE(attachments[k].bone_vertex, expected[k]);
-      const Eigen::Vector3d vertex = bone.vertices.row(expected[k]).transpose();
+      const Eigen::Vector3d vertex = painted.bone.vertices.row(expected[k]).transpose();
       EXPECT_NEAR_MM(attachments[k].template_point, vertex, 1e-4);
       EXPECT_NEAR_MM(attachments[k].position, vertex, 1e-4);
     }
     // Painting the same place again adds nothing; the patient's bone moves the targets.
-    left_click(view->renderArea(), at);
+    left_click(window_->views()->view3D()->renderArea(), painted.at);
     QCOMPARE(attachments.size(), expected.size());
     QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient.ply"));
-    for (std::size_t k = 0; k < expected.size(); ++k)
-      EXPECT_NEAR_MM(attachments[k].position,
-                     Eigen::Vector3d(patient.vertices.row(expected[k]).transpose()), 1e-4);
+    expectTargetsOn(painted.patient, expected);
     const QString case_dir = fresh_dir("attachment_case");
     QVERIFY(window_->marking()->exportCase(case_dir));
     const std::vector<MarkerPair> written =
@@ -315,6 +279,39 @@ class GuiMarkingTest : public QObject {
     EXPECT_NEAR_MM(attachments[0].position, attachments[0].template_point, 0.0);
     document()->undoStack()->undo();  // the stroke
     QVERIFY(attachments.empty());
+  }
+
+  // The .mrk.json files hold positions only: the project keeps each attachment's bone vertex,
+  // so "Load patient bone (same vertex order)" still moves the targets after a reopen or a
+  // restore.
+  void attachments_keep_their_bone_vertices_when_reopened_and_restored() {
+    const QString folder = fresh_dir("bone_reopened");
+    const PaintedBone painted = paintBone(folder);
+    const QString path = folder + "/arm.plasticfit";
+    QVERIFY(window_->session()->saveProject(path));
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    show(*window_);
+    QVERIFY(window_->session()->openProject(path));
+    shot("reopened");
+    expectBoneVertices(painted.vertices);
+    QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient.ply"));
+    expectTargetsOn(painted.patient, painted.vertices);
+
+    // Crashed after the patient bone moved the targets (a journaled edit, not saved).
+    const QString journal = window_->session()->journalPath();
+    QVERIFY(journal_has_unsaved_edits(journal.toStdString()));
+    window_ = std::make_unique<MainWindow>();
+    show(*window_);
+    QVERIFY(window_->session()->restoreJournal(journal));
+    shot("restored");
+    expectBoneVertices(painted.vertices);
+    expectTargetsOn(painted.patient, painted.vertices);
+    Mesh moved_again = painted.patient;
+    moved_again.vertices.col(0).array() -= 3.0;
+    write_mesh((folder + "/femur_patient_2.ply").toStdString(), moved_again);
+    QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient_2.ply"));
+    expectTargetsOn(moved_again, painted.vertices);
   }
 
   void marker_list_selects_renames_locks_deletes_and_jumps() {
@@ -595,6 +592,77 @@ class GuiMarkingTest : public QObject {
     Eigen::Index best = 0;
     (template_.vertices * direction).maxCoeff(&best);
     return template_.vertices.row(best).transpose();
+  }
+
+  struct PaintedBone {
+    Mesh bone, patient;         // femur.ply and femur_patient.ply (5 mm up) in the folder
+    QPoint at;                  // where the brush clicked in the 3D view
+    std::vector<int> vertices;  // the bone vertices the brush reached, in order
+  };
+
+  // A bone opened beside the template and painted with one attachment brush click in 3D.
+  PaintedBone paintBone(const QString& folder) {
+    PaintedBone painted;
+    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
+    // Above the axial plane and left of the sagittal one: in full view of the 3D camera.
+    painted.bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 25), 10.0);
+    painted.patient = painted.bone;
+    painted.patient.vertices.col(2).array() += 5.0;
+    write_mesh((folder + "/femur.ply").toStdString(), painted.bone);
+    write_mesh((folder + "/femur_patient.ply").toStdString(), painted.patient);
+    [&] {
+      QVERIFY(window_->marking()->openBoneMesh(folder + "/femur.ply"));
+      QCOMPARE(document()->organCount(), 1);  // a bone is no organ
+    }();
+    QTest::qWait(100);
+
+    tools()->setTool(MarkingTool::Attachment);
+    VolumeView3D* view = window_->views()->view3D();
+    Eigen::Vector3d near_point, far_point;
+    view->rayAtPosition(QPoint(view->renderArea()->width() / 2, view->renderArea()->height() / 2),
+                        &near_point, &far_point);
+    const Eigen::Vector3d toward_camera = (near_point - far_point).normalized();
+    const Mesh& bone = painted.bone;
+    int front = 0;
+    for (int v = 1; v < bone.vertices.rows(); ++v)
+      if (bone.vertices.row(v).dot(toward_camera) > bone.vertices.row(front).dot(toward_camera))
+        front = v;
+    painted.at = view->positionOfLps(bone.vertices.row(front).transpose());
+    left_click(view->renderArea(), painted.at);
+    shot("attachments_painted");
+
+    // Expected: the bone's vertices within the brush radius of the surface point clicked.
+    int bone_index = -1;
+    for (int m = 0; m < scene()->meshCount(); ++m)
+      if (scene()->meshName(m) == "femur.ply") bone_index = m;
+    [&] { QVERIFY(bone_index >= 0); }();
+    if (bone_index < 0) return painted;
+    const SurfacePicker picker(scene()->meshSurface(bone_index));
+    view->rayAtPosition(painted.at, &near_point, &far_point);
+    const auto hit = picker.firstHit(near_point, far_point);
+    [&] { QVERIFY(hit.has_value()); }();
+    if (!hit) return painted;
+    painted.vertices = picker.verticesWithin(hit->point, tools()->brushRadius());
+    [&] { QVERIFY(painted.vertices.size() >= 3); }();
+    return painted;
+  }
+
+  void expectBoneVertices(const std::vector<int>& vertices) {
+    const auto& attachments = document()->markers(tools()->activeOrgan(), MarkerKind::attachment);
+    QCOMPARE(attachments.size(), vertices.size());
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      QCOMPARE(attachments[k].bone, std::string("femur.ply"));
+      QCOMPARE(attachments[k].bone_vertex, vertices[k]);
+    }
+  }
+
+  // Every attachment's target is its bone vertex on `patient`.
+  void expectTargetsOn(const Mesh& patient, const std::vector<int>& vertices) {
+    const auto& attachments = document()->markers(tools()->activeOrgan(), MarkerKind::attachment);
+    QCOMPARE(attachments.size(), vertices.size());
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+      EXPECT_NEAR_MM(attachments[k].position,
+                     Eigen::Vector3d(patient.vertices.row(vertices[k]).transpose()), 1e-4);
   }
 
   struct PlacedPair {

@@ -17,7 +17,10 @@ Project project_in(const fs::path& dir) {
   biceps.markers.landmarks = {{"tip", {1.5, 2.25, -3}, {11.5, 12.25, -13}, false},
                               {"base", {0.1, 0.2, 0.3}, {10.1, 10.2, 10.3}, true}};
   biceps.markers.icp = {{"p1", {4, 5, 6}, false}, {"p2", {-4.125, 5e-3, 6e6}, true}};
-  biceps.markers.attachments = {{"origin", {0, 0, 0}, {0.5, 0, 0}, false}};
+  biceps.markers.attachments = {{"origin", {0, 0, 0}, {0.5, 0, 0}, false},
+                                {"origin 2", {0, 1, 0}, {0.5, 1, 0}, false},
+                                {"read", {0, 2, 0}, {0.5, 2, 0}, true}};
+  biceps.attachment_bone_vertices = {{"humerus", 812}, {"humerus", 813}, {"", -1}};
   biceps.settings.max_iterations_per_stage = 7;
   biceps.settings.alpha = 2500.5;
   biceps.settings.keep_landmarks_in_icp_stage = false;
@@ -61,6 +64,11 @@ void expect_same_project(const Project& a, const Project& b) {
     EXPECT_EQ(x.template_path, y.template_path);
     expect_same_pairs(x.markers.landmarks, y.markers.landmarks);
     expect_same_pairs(x.markers.attachments, y.markers.attachments);
+    ASSERT_EQ(x.attachment_bone_vertices.size(), y.attachment_bone_vertices.size());
+    for (std::size_t i = 0; i < x.attachment_bone_vertices.size(); ++i) {
+      EXPECT_EQ(x.attachment_bone_vertices[i].bone, y.attachment_bone_vertices[i].bone);
+      EXPECT_EQ(x.attachment_bone_vertices[i].vertex, y.attachment_bone_vertices[i].vertex);
+    }
     ASSERT_EQ(x.markers.icp.size(), y.markers.icp.size());
     for (std::size_t i = 0; i < x.markers.icp.size(); ++i) {
       EXPECT_EQ(x.markers.icp[i].label, y.markers.icp[i].label);

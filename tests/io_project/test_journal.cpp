@@ -31,11 +31,11 @@ using test::read_text;
 // The edits of a marking session, applied to `project` as the app would and journalled.
 void mark(Project& project, ProjectJournal& journal) {
   const std::vector<ProjectEdit> edits = {
-      InsertMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"placed", {1, 2, 3}, false}},
-      ReplaceMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"moved", {1.5, 2, 3.25}, false}},
+      InsertMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"placed", {1, 2, 3}, false}, {}},
+      ReplaceMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"moved", {1.5, 2, 3.25}, false}, {}},
       RemoveMarker{"biceps", MarkerKind::landmark, 0},
       InsertMarker{"triceps longus", MarkerKind::attachment, 0,
-                   MarkerPair{"bone", {0, 1, 2}, {0, 1, 2.5}, true}},
+                   MarkerPair{"bone", {0, 1, 2}, {0, 1, 2.5}, true}, BoneVertex{"radius", 4}},
       SetOrganSettings{"triceps longus", [] {
                          FitSettings s;
                          s.max_iterations_per_stage = 3;
@@ -69,6 +69,44 @@ TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
   journal.restart(file);
   EXPECT_FALSE(journal_has_unsaved_edits(journal_path_for(file)));
   test::expect_same_project(project, read_project(file));
+}
+
+// "Load patient bone (same vertex order)" after a restore needs every attachment's bone vertex.
+TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
+  const fs::path dir = fresh_folder("bone_vertices");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+  const MarkerPair pair{"painted", {3, 2, 1}, {3, 2, 1.5}, false};
+  MarkerSet stroke;
+  stroke.attachments = {pair, pair};
+  const std::vector<ProjectEdit> edits = {
+      InsertMarker{"biceps", MarkerKind::attachment, 1, pair, BoneVertex{"humerus", 7}},
+      RemoveMarker{"biceps", MarkerKind::attachment, 0},
+      ReplaceMarker{"biceps", MarkerKind::attachment, 2, pair, BoneVertex{"radius", 9}},
+      InsertMarker{"triceps longus", MarkerKind::attachment, 0, pair, BoneVertex{}},
+      SetMarkers{"triceps longus", stroke, {{"radius", 1}, {"radius", 2}}}};
+  for (const ProjectEdit& edit : edits) {
+    apply_edit(project, edit);
+    journal.append(edit);
+  }
+  const std::vector<BoneVertex> biceps = {{"humerus", 7}, {"humerus", 813}, {"radius", 9}};
+  ASSERT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
+  for (std::size_t i = 0; i < biceps.size(); ++i)
+    EXPECT_EQ(project.organs[0].attachment_bone_vertices[i], biceps[i]);
+
+  const RestoredProject restored = restore_from_journal(journal_path_for(file));
+  EXPECT_EQ(restored.edits, edits.size());
+  EXPECT_TRUE(restored.warnings.empty());
+  test::expect_same_project(project, restored.project);
+  save_project(file, project);
+  test::expect_same_project(project, read_project(file));
+
+  // Bone vertices for another number of attachments are refused, leaving the organ as it was.
+  EXPECT_THROW(apply_edit(project, SetMarkers{"biceps", stroke, {{"radius", 1}}}),
+               std::invalid_argument);
+  EXPECT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
 }
 
 TEST(ProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
@@ -122,7 +160,7 @@ TEST(ProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
                                       "after it are not replayed"),
             std::string::npos);
   ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = SetMarkers{"triceps longus", {}};
+  const ProjectEdit more = SetMarkers{"triceps longus", {}, {}};
   apply_edit(project, more);
   resumed.append(more);
   const RestoredProject again = restore_from_journal(path);
@@ -210,8 +248,11 @@ TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
     ::close(done[0]);
     ProjectJournal journal = ProjectJournal::start(path, file);
     for (int i = 0;; ++i) {
-      journal.append(InsertMarker{"biceps", MarkerKind::icp, 0,
-                                  MarkerPoint{"m" + std::to_string(i), {1.0 * i, 0, 0}, false}});
+      journal.append(InsertMarker{"biceps",
+                                  MarkerKind::icp,
+                                  0,
+                                  MarkerPoint{"m" + std::to_string(i), {1.0 * i, 0, 0}, false},
+                                  {}});
       const char ack = 'x';
       if (::write(done[1], &ack, 1) != 1) ::_exit(1);
     }

@@ -1,6 +1,7 @@
 // The project file as the app saves and opens it: a re-read gives back the same project, paths
 // stay right when the project folder moves, and every broken file gets a message naming it.
 #include "io/file_error.h"
+#include "io/markers/marker_io.h"
 #include "io/project/project.h"
 #include "tests/io_project/project_test_case.h"
 #include "tests/support/file_errors.h"
@@ -42,6 +43,50 @@ TEST(ProjectFile, ReReadsIdenticallyAndRewritesTheSameText) {
   EXPECT_NE(text.find("\"version\": 1"), std::string::npos);
   EXPECT_NE(text.find("\"templates/biceps.obj\""), std::string::npos);  // relative
   EXPECT_NE(text.find("\"#12abff\""), std::string::npos);
+}
+
+// The .mrk.json files have no place for an attachment's bone vertex: the project keeps it, so a
+// patient bone loaded after reopening still moves the attachments.
+TEST(ProjectFile, AttachmentsKeepTheirBoneVertices) {
+  const fs::path dir = fresh_folder("bone_vertices");
+  Project project = test::project_in(dir);
+  const std::string file = (dir / "hand.plasticfit").string();
+  save_project(file, project);
+  const std::string text = read_text(file);
+  EXPECT_NE(text.find("\"attachment_bone_vertices\""), std::string::npos);
+  const Project read = read_project(file);
+  const std::vector<BoneVertex>& vertices = read.organs[0].attachment_bone_vertices;
+  ASSERT_EQ(vertices.size(), 3u);
+  EXPECT_EQ(vertices[0].bone, "humerus");
+  EXPECT_EQ(vertices[1].vertex, 813);
+  EXPECT_FALSE(vertices[2].known());
+  EXPECT_TRUE(read.organs[1].attachment_bone_vertices.empty());  // none to keep: none written
+
+  // A project written before bone vertices were kept opens as it did.
+  const std::size_t from = text.find("\"attachment_bone_vertices\"");
+  const std::size_t to = text.find("\"settings\"", from);
+  const std::string old_file =
+      write_text(dir / "old.plasticfit", text.substr(0, from) + text.substr(to));
+  const Project old = read_project(old_file);
+  EXPECT_TRUE(old.organs[0].attachment_bone_vertices.empty());
+  EXPECT_EQ(old.organs[0].markers.attachments.size(), 3u);
+}
+
+TEST(ProjectFile, BoneVerticesOfAnAttachmentsFileEditedElsewhereAreDroppedWithAWarning) {
+  const fs::path dir = fresh_folder("bone_vertices_stale");
+  Project project = test::project_in(dir);
+  const std::string file = (dir / "hand.plasticfit").string();
+  save_project(file, project);
+  project.organs[0].markers.attachments.pop_back();
+  write_markups_json(project.organs[0].marker_files.attachments,
+                     MarkerSet{{}, {}, project.organs[0].markers.attachments});
+  std::vector<std::string> warnings;
+  const Project read = read_project(file, warnings);
+  EXPECT_EQ(read.organs[0].markers.attachments.size(), 2u);
+  EXPECT_TRUE(read.organs[0].attachment_bone_vertices.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("names bone vertices for 3 attachments"), std::string::npos);
+  EXPECT_NE(warnings[0].find("biceps.attachments.mrk.json holds 2"), std::string::npos);
 }
 
 TEST(ProjectFile, PathsFollowTheProjectFolderWhenItMoves) {
@@ -142,6 +187,10 @@ TEST(ProjectFile, BrokenFilesGetAnErrorNamingTheFile) {
   expect("\"max_iterations_per_stage\": 7", "\"max_iterations_per_stage\": 7.5",
          {"max_iterations_per_stage", "whole number"});
   expect("\"name\": \"triceps longus\"", "\"name\": \"biceps\"", {"two organs are called"});
+  expect("812", "\"812\"",
+         {"'organs[0].attachment_bone_vertices[0].vertices' must be a vertex number"});
+  expect("\"bone\": \"humerus\"", "\"bone\": \"humerus\", \"vertex\": 1",
+         {"unknown key 'vertex' in organs[0].attachment_bone_vertices[0]"});
   const std::string not_a_list = write_text(
       dir / "list.plasticfit", R"({"format": "plasticfit-project", "version": 1, "organs": {}})");
   expect_file_error([&] { read_project(not_a_list); }, not_a_list, "'organs' must be a list");

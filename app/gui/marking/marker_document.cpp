@@ -392,6 +392,13 @@ std::vector<MarkerId> MarkerDocument::markerSetIds(int organ, MarkerKind kind) c
   return ids;
 }
 
+std::vector<BoneVertex> MarkerDocument::attachmentBoneVertices(int organ) const {
+  std::vector<BoneVertex> vertices;
+  for (const MarkerRecord& m : markers(organ, MarkerKind::attachment))
+    if (m.complete()) vertices.push_back({m.bone, m.bone_vertex});
+  return vertices;
+}
+
 void MarkerDocument::setMarkerErrors(int organ, MarkerKind kind,
                                      const std::vector<double>& errors_mm) {
   const std::vector<MarkerId> ids = markerSetIds(organ, kind);

@@ -107,6 +107,8 @@ class MarkerDocument : public QObject {
   // markers behind each list entry (landmarks without their scan point are left out).
   MarkerSet markerSet(int organ) const;
   std::vector<MarkerId> markerSetIds(int organ, MarkerKind kind) const;
+  // The bone vertex of each attachment of markerSet(organ), in its order (vertex -1: none).
+  std::vector<BoneVertex> attachmentBoneVertices(int organ) const;
   // Per-marker errors (mm) after a fit, in the order of markerSet(organ)'s list of that kind.
   // Throws std::invalid_argument when the count differs. Moving a marker clears its error.
   void setMarkerErrors(int organ, MarkerKind kind, const std::vector<double>& errors_mm);

@@ -33,40 +33,72 @@ long inserted_index(const std::vector<T>& shorter, const std::vector<T>& longer)
   return static_cast<long>(i);
 }
 
+// One per attachment (an organ keeps none while none is known).
+std::vector<BoneVertex> bone_vertices(const Organ& organ) {
+  std::vector<BoneVertex> vertices = organ.attachment_bone_vertices;
+  vertices.resize(organ.markers.attachments.size());
+  return vertices;
+}
+
 template <class T>
-std::optional<ProjectEdit> single_edit(const std::string& organ, MarkerKind kind,
-                                       const std::vector<T>& before, const std::vector<T>& after) {
-  if (const long i = inserted_index(before, after); i >= 0)
-    return InsertMarker{organ, kind, static_cast<std::size_t>(i), after[i]};
-  if (const long i = inserted_index(after, before); i >= 0)
-    return RemoveMarker{organ, kind, static_cast<std::size_t>(i)};
-  if (before.size() != after.size()) return std::nullopt;
+std::optional<ProjectEdit> single_edit(const Organ& after, MarkerKind kind,
+                                       const std::vector<T>& before_list,
+                                       const std::vector<T>& after_list) {
+  const auto bone_vertex = [&](long i) {
+    return kind == MarkerKind::attachment ? bone_vertices(after)[i] : BoneVertex{};
+  };
+  if (const long i = inserted_index(before_list, after_list); i >= 0)
+    return InsertMarker{after.name, kind, static_cast<std::size_t>(i), after_list[i],
+                        bone_vertex(i)};
+  if (const long i = inserted_index(after_list, before_list); i >= 0)
+    return RemoveMarker{after.name, kind, static_cast<std::size_t>(i)};
+  if (before_list.size() != after_list.size()) return std::nullopt;
   std::optional<std::size_t> changed;
-  for (std::size_t i = 0; i < before.size(); ++i) {
-    if (same(before[i], after[i])) continue;
+  for (std::size_t i = 0; i < before_list.size(); ++i) {
+    if (same(before_list[i], after_list[i])) continue;
     if (changed) return std::nullopt;
     changed = i;
   }
   if (!changed) return std::nullopt;
-  return ReplaceMarker{organ, kind, *changed, after[*changed]};
+  return ReplaceMarker{after.name, kind, *changed, after_list[*changed],
+                       bone_vertex(static_cast<long>(*changed))};
+}
+
+bool same_markers(const Organ& a, const Organ& b) {
+  return same_lists(a.markers.landmarks, b.markers.landmarks) &&
+         same_lists(a.markers.icp, b.markers.icp) &&
+         same_lists(a.markers.attachments, b.markers.attachments) &&
+         bone_vertices(a) == bone_vertices(b);
+}
+
+// `edit` replayed onto `before` gives `after`: a single edit cannot express every change of
+// bone vertices, which then go as SetMarkers.
+bool replays(const ProjectEdit& edit, const Organ& before, const Organ& after) {
+  Project project;
+  project.organs = {before};
+  project.organs[0].name = after.name;
+  apply_edit(project, edit);
+  return same_markers(project.organs[0], after);
 }
 
 }  // namespace
 
-std::optional<ProjectEdit> marker_set_edit(const std::string& organ, const MarkerSet& before,
-                                           const MarkerSet& after) {
-  const bool landmarks = !same_lists(before.landmarks, after.landmarks);
-  const bool icp = !same_lists(before.icp, after.icp);
-  const bool attachments = !same_lists(before.attachments, after.attachments);
-  const int kinds = landmarks + icp + attachments;
-  if (kinds == 0) return std::nullopt;
+std::optional<ProjectEdit> marker_set_edit(const Organ& before, const Organ& after) {
+  if (same_markers(before, after)) return std::nullopt;
+  const MarkerSet& b = before.markers;
+  const MarkerSet& a = after.markers;
+  const bool landmarks = !same_lists(b.landmarks, a.landmarks);
+  const bool icp = !same_lists(b.icp, a.icp);
+  const bool attachments = !same_lists(b.attachments, a.attachments);
   std::optional<ProjectEdit> edit;
-  if (kinds == 1 && landmarks)
-    edit = single_edit(organ, MarkerKind::landmark, before.landmarks, after.landmarks);
-  if (kinds == 1 && icp) edit = single_edit(organ, MarkerKind::icp, before.icp, after.icp);
-  if (kinds == 1 && attachments)
-    edit = single_edit(organ, MarkerKind::attachment, before.attachments, after.attachments);
-  if (!edit) edit = SetMarkers{organ, after};
+  if (landmarks + icp + attachments == 1) {
+    if (landmarks) edit = single_edit(after, MarkerKind::landmark, b.landmarks, a.landmarks);
+    if (icp) edit = single_edit(after, MarkerKind::icp, b.icp, a.icp);
+    if (attachments)
+      edit = single_edit(after, MarkerKind::attachment, b.attachments, a.attachments);
+  }
+  if (!edit || !replays(*edit, before, after))
+    edit = SetMarkers{after.name, a, after.attachment_bone_vertices};
   return edit;
 }
 

@@ -39,11 +39,25 @@ MarkerDocument::Organ document_organ(const Organ& organ) {
   };
   result.markers[static_cast<int>(MarkerKind::landmark)] =
       pairs(organ.markers.landmarks, MarkerKind::landmark);
-  result.markers[static_cast<int>(MarkerKind::attachment)] =
-      pairs(organ.markers.attachments, MarkerKind::attachment);
+  std::vector<MarkerRecord>& attachments = result.markers[static_cast<int>(MarkerKind::attachment)];
+  attachments = pairs(organ.markers.attachments, MarkerKind::attachment);
+  for (std::size_t k = 0; k < organ.attachment_bone_vertices.size() && k < attachments.size();
+       ++k) {
+    attachments[k].bone = organ.attachment_bone_vertices[k].bone;
+    attachments[k].bone_vertex = organ.attachment_bone_vertices[k].vertex;
+  }
   for (const MarkerPoint& point : organ.markers.icp)
     result.markers[static_cast<int>(MarkerKind::icp)].push_back(MarkerRecord::fromPoint(point));
   return result;
+}
+
+// The organ's markers as the document holds them (what the journal records).
+Organ marked_organ(const MarkerDocument& document, int organ) {
+  Organ marked;
+  marked.name = document.organName(organ).toStdString();
+  marked.markers = document.markerSet(organ);
+  marked.attachment_bone_vertices = document.attachmentBoneVertices(organ);
+  return marked;
 }
 
 }  // namespace
@@ -102,7 +116,9 @@ Project ProjectSession::currentProject() const {
       if (saved.name == name) organ = saved;
     organ.name = name;
     organ.template_path = marking_->meshFile(document->organName(o)).toStdString();
-    organ.markers = document->markerSet(o);
+    const Organ marked = marked_organ(*document, o);
+    organ.markers = marked.markers;
+    organ.attachment_bone_vertices = marked.attachment_bone_vertices;
     for (int m = 0; m < scene->meshCount(); ++m)
       if (scene->meshName(m) == document->organName(o)) {
         const QColor color = scene->meshColor(m);
@@ -169,14 +185,14 @@ void ProjectSession::journal(const ProjectEdit& edit) {
 }
 
 void ProjectSession::journalMarkers(int organ) {
-  const std::string name = marking_->document()->organName(organ).toStdString();
-  const MarkerSet after = marking_->document()->markerSet(organ);
-  if (journaled_.count(name) == 0) {
+  Organ after = marked_organ(*marking_->document(), organ);
+  const auto before = journaled_.find(after.name);
+  if (before == journaled_.end()) {
     journalProject();
     return;
   }
-  if (const auto edit = marker_set_edit(name, journaled_[name], after)) journal(*edit);
-  journaled_[name] = after;
+  if (const auto edit = marker_set_edit(before->second, after)) journal(*edit);
+  before->second = std::move(after);
 }
 
 void ProjectSession::journalProject() {
@@ -187,8 +203,10 @@ void ProjectSession::journalProject() {
 void ProjectSession::rememberJournaled() {
   journaled_.clear();
   const MarkerDocument* document = marking_->document();
-  for (int o = 0; o < document->organCount(); ++o)
-    journaled_[document->organName(o).toStdString()] = document->markerSet(o);
+  for (int o = 0; o < document->organCount(); ++o) {
+    Organ marked = marked_organ(*document, o);
+    journaled_[marked.name] = std::move(marked);
+  }
 }
 
 void ProjectSession::setStructureChanged() {

@@ -79,7 +79,7 @@ class ProjectSession : public QObject {
   std::string project_path_;  // empty: never saved
   Project saved_;             // as last saved or opened (settings, results, marker file names)
   std::unique_ptr<ProjectJournal> journal_;
-  std::map<std::string, MarkerSet> journaled_;  // per organ, what the journal holds
+  std::map<std::string, Organ> journaled_;  // per organ, the markers the journal holds
   bool loading_ = false;
   bool structure_changed_ = false;
   bool journal_warned_ = false;
