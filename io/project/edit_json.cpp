@@ -118,7 +118,14 @@ json edit_json(const ProjectEdit& edit, const std::filesystem::path& dir) {
           if (!e.attachment_bone_vertices.empty()) {
             object["attachment_bone_vertices"] = bone_vertices_json(e.attachment_bone_vertices);
           }
+          if (e.unfinished_landmark) {
+            object["unfinished_landmark"] = marker_json(*e.unfinished_landmark);
+          }
           return object;
+        } else if constexpr (std::is_same_v<E, SetUnfinishedLandmark>) {
+          return {{"edit", "set_unfinished_landmark"},
+                  {"organ", e.organ},
+                  {"landmark", e.landmark ? marker_json(*e.landmark) : json(nullptr)}};
         } else if constexpr (std::is_same_v<E, SetOrganSettings>) {
           return {{"edit", "set_settings"},
                   {"organ", e.organ},
@@ -154,11 +161,23 @@ ProjectEdit edit_from_json(const json& object, const std::filesystem::path& dir)
                         object.at("index").get<std::size_t>()};
   }
   if (edit == "set_markers") {
-    SetMarkers set{
-        object.at("organ").get<std::string>(), marker_set_from(object.at("markers")), {}};
+    SetMarkers set{object.at("organ").get<std::string>(),
+                   marker_set_from(object.at("markers")),
+                   {},
+                   std::nullopt};
     if (const auto it = object.find("attachment_bone_vertices"); it != object.end()) {
       set.attachment_bone_vertices =
           bone_vertices_from_json(*it, "attachment_bone_vertices", "journal");
+    }
+    if (const auto it = object.find("unfinished_landmark"); it != object.end()) {
+      set.unfinished_landmark = point_marker_from(*it);
+    }
+    return set;
+  }
+  if (edit == "set_unfinished_landmark") {
+    SetUnfinishedLandmark set{object.at("organ").get<std::string>(), std::nullopt};
+    if (const json& landmark = object.at("landmark"); !landmark.is_null()) {
+      set.landmark = point_marker_from(landmark);
     }
     return set;
   }

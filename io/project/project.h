@@ -13,6 +13,7 @@
 //                      "attachments": "biceps.attachments.mrk.json" },
 //         "attachment_bone_vertices": [                                    // optional
 //           { "bone": "humerus", "vertices": [812, 813, 840] } ],
+//         "unfinished_landmark": { "label": "L4", "template": [1, 2, 3] }, // optional
 //         "settings": { "alpha": 1000, ... },                              // optional
 //         "result": { "surface": "results/biceps/result.obj",              // optional
 //                     "tet_mesh": "results/biceps/result.vtu",
@@ -34,6 +35,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,10 @@ struct Organ {
   // project file as runs of consecutive attachments on one bone ("attachment_bone_vertices"),
   // since the .mrk.json files have no place for it.
   std::vector<BoneVertex> attachment_bone_vertices;
+  // A landmark whose template point (`position`) is placed and whose scan point is not yet
+  // (between the landmark tool's two clicks): no marker a fit uses, kept so that a reopened or
+  // restored project gives it back.
+  std::optional<MarkerPoint> unfinished_landmark;
   FitSettings settings;
   OrganResult result;
   std::array<std::uint8_t, 3> color{200, 80, 80};  // sRGB, "#rrggbb" in the file

@@ -115,6 +115,9 @@ void apply_edit(Project& project, const ProjectEdit& edit) {
             check_bone_vertices(organ, e.markers, e.attachment_bone_vertices);
             organ.markers = e.markers;
             organ.attachment_bone_vertices = e.attachment_bone_vertices;
+            organ.unfinished_landmark = e.unfinished_landmark;
+          } else if constexpr (std::is_same_v<E, SetUnfinishedLandmark>) {
+            organ.unfinished_landmark = e.landmark;
           } else {
             organ.settings = e.settings;
           }

@@ -1,11 +1,12 @@
 #pragma once
 // The edits the app makes to a project, as data: what the autosave journal records and replays.
-// One edit per user action (a marker placed, moved, renamed, deleted, markers imported, settings
-// changed); anything rarer (an organ or bone added, a template or scan changed) is recorded as
-// the whole project.
+// One edit per user action (a marker placed, moved, renamed, deleted, markers imported, a
+// landmark's template point placed, settings changed); anything rarer (an organ or bone added, a
+// template or scan changed) is recorded as the whole project.
 #include "io/project/project.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -49,6 +50,13 @@ struct SetMarkers {
   std::string organ;
   MarkerSet markers;
   std::vector<BoneVertex> attachment_bone_vertices;  // as in Organ
+  std::optional<MarkerPoint> unfinished_landmark;    // as in Organ
+};
+
+// A landmark's template point placed (its scan point not yet), moved, or gone (nullopt).
+struct SetUnfinishedLandmark {
+  std::string organ;
+  std::optional<MarkerPoint> landmark;
 };
 
 struct SetOrganSettings {
@@ -62,7 +70,7 @@ struct SetProject {
 };
 
 using ProjectEdit = std::variant<InsertMarker, ReplaceMarker, RemoveMarker, SetMarkers,
-                                 SetOrganSettings, SetProject>;
+                                 SetUnfinishedLandmark, SetOrganSettings, SetProject>;
 
 // Applies `edit` to `project`. Throws std::invalid_argument (and leaves `project` as it was)
 // for an organ that is not there, an index out of range, an ICP marker given as a pair or a

@@ -4,6 +4,7 @@
 #include "io/fit_case/fit_settings_json.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <initializer_list>
 #include <limits>
@@ -75,6 +76,18 @@ class Fields {
     return value->get<bool>();
   }
 
+  Eigen::Vector3d point(const char* key) const {
+    const json& value = required(key);
+    const bool valid = value.is_array() && value.size() == 3 &&
+                       std::all_of(value.begin(), value.end(), [](const json& c) {
+                         return c.is_number() && std::isfinite(c.get<double>());
+                       });
+    if (!valid) {
+      throw FileError(file_, "'" + place(key) + "' must be [x, y, z] in mm, not " + value.dump());
+    }
+    return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+  }
+
   int integer(const json& value, const std::string& where) const {
     if (!value.is_number_integer() || value.get<long long>() < -1 ||
         value.get<long long>() > std::numeric_limits<int>::max()) {
@@ -127,9 +140,9 @@ std::array<std::uint8_t, 3> parse_color(const std::string& text, const std::stri
 
 Organ read_organ(const json& value, const std::string& where, const fs::path& dir,
                  const std::string& file) {
-  const Fields fields(
-      value, where, file,
-      {"name", "template", "markers", "attachment_bone_vertices", "settings", "result", "color"});
+  const Fields fields(value, where, file,
+                      {"name", "template", "markers", "attachment_bone_vertices",
+                       "unfinished_landmark", "settings", "result", "color"});
   Organ organ;
   organ.name = fields.text("name", true);
   organ.template_path = fields.path("template", true, dir);
@@ -143,6 +156,13 @@ Organ read_organ(const json& value, const std::string& where, const fs::path& di
     organ.attachment_bone_vertices =
         bone_vertices_from_json(fields.array("attachment_bone_vertices", true),
                                 fields.place("attachment_bone_vertices"), file);
+  }
+  if (const json* unfinished = fields.optional("unfinished_landmark")) {
+    const Fields landmark(*unfinished, fields.place("unfinished_landmark"), file,
+                          {"label", "template", "locked"});
+    organ.unfinished_landmark =
+        MarkerPoint{landmark.text("label", false), landmark.point("template"),
+                    landmark.boolean("locked", false)};
   }
   if (const json* settings = fields.optional("settings")) {
     read_fit_settings(*settings, file, organ.settings);
@@ -237,6 +257,12 @@ json project_json(const Project& project, const fs::path& dir) {
     if (std::any_of(bone_vertices.begin(), bone_vertices.end(),
                     [](const BoneVertex& v) { return v.known(); })) {
       item["attachment_bone_vertices"] = bone_vertices_json(bone_vertices);
+    }
+    if (const auto& unfinished = organ.unfinished_landmark) {
+      const Eigen::Vector3d& p = unfinished->position;
+      item["unfinished_landmark"] = {{"label", unfinished->label},
+                                     {"template", json::array({p.x(), p.y(), p.z()})},
+                                     {"locked", unfinished->locked}};
     }
     item["settings"] = fit_settings_json(organ.settings);
     json result = json::object();

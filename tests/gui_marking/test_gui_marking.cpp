@@ -484,11 +484,13 @@ class GuiMarkingTest : public QObject {
                  "click sagittal " + lps(front), "tool landmark",
                  "click axial " + lps(left),                             // the template's contour
                  "click axial " + lps(left + Eigen::Vector3d(9, 7, 0)),  // the scan
+                 "click axial " + lps(front),  // a second pair's template point, no scan point
                  "save-markers " + folder + "/before_kill.mrk.json",
                  "screenshot " + output_dir + "/killed_while_marking_01_before_kill.png",
                  "touch " + folder + "/ready"});
     writeScript(folder + "/check.txt",
                 {"save-markers " + folder + "/restored.mrk.json",
+                 "save-project " + folder + "/restored.plasticfit",
                  "screenshot " + output_dir + "/killed_while_marking_02_restored.png", "quit"});
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.insert("XDG_CONFIG_HOME", folder + "/config");
@@ -517,6 +519,45 @@ class GuiMarkingTest : public QObject {
     QCOMPARE(before.icp.size(), std::size_t(300 + 3));  // the demo's and three clicked
     QCOMPARE(before.landmarks.size(), std::size_t(1));
     expectSameMarkers(restored, before);
+    // The half-placed pair is back, waiting for its scan point.
+    const Project project = read_project((folder + "/restored.plasticfit").toStdString());
+    QCOMPARE(project.organs.size(), std::size_t(1));
+    QVERIFY(project.organs[0].unfinished_landmark.has_value());
+    QCOMPARE(project.organs[0].unfinished_landmark->label, std::string("L2"));
+    EXPECT_NEAR_MM(project.organs[0].unfinished_landmark->position, front, 2.0);
+  }
+
+  // The template point is clicked, the scan point not yet: a crash, a restore, and the
+  // landmark tool goes on with the same pair.
+  void a_half_placed_landmark_is_restored() {
+    tools()->setTool(MarkingTool::Landmark);
+    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
+    SliceView* axial = slice(SliceOrientation::Axial);
+    scene()->setCursor(left);
+    left_click(axial->renderArea(), axial->positionOfLps(left));
+    const int organ = tools()->activeOrgan();
+    const MarkerRecord* pending = document()->marker(document()->pendingLandmark(organ));
+    QVERIFY(pending);
+    const Eigen::Vector3d template_point = pending->template_point;
+    const std::string label = pending->label;
+    const QString journal = window_->session()->journalPath();
+    QVERIFY(journal_has_unsaved_edits(journal.toStdString()));
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    show(*window_);
+    QVERIFY(window_->session()->restoreJournal(journal));
+    tools()->setTool(MarkingTool::Landmark);
+    pending = document()->marker(document()->pendingLandmark(tools()->activeOrgan()));
+    QVERIFY2(pending, "the half-placed landmark was not restored");
+    QCOMPARE(pending->label, label);
+    EXPECT_NEAR_MM(pending->template_point, template_point, 0.0);
+    shot("half_placed_restored");
+    const PlacedPair pair =
+        clickScanPoint(SliceOrientation::Axial, template_point, Eigen::Vector3d(6, 4, 0));
+    EXPECT_NEAR_MM(pair.template_point, template_point, 0.0);
+    const MarkerSet markers = document()->markerSet(tools()->activeOrgan());
+    QCOMPARE(markers.landmarks.size(), std::size_t(1));
+    QCOMPARE(document()->pendingLandmark(tools()->activeOrgan()), MarkerId(0));
   }
 
   void broken_marker_file_shows_a_message_naming_it() {

@@ -102,5 +102,26 @@ TEST(MarkerSetEdit, AnAttachmentKeepsItsBoneVertex) {
   EXPECT_FALSE(marker_set_edit(brain(one), brain(one, {BoneVertex{}})).has_value());
 }
 
+// Between the landmark tool's two clicks the pair is half placed: the journal keeps it too.
+TEST(MarkerSetEdit, AHalfPlacedLandmarkIsItsOwnEditAndCompletingItOne) {
+  const Organ before = brain(three_icp());
+  Organ half = before;
+  half.unfinished_landmark = MarkerPoint{"L1", {1, 2, 3}, false};
+  const auto placed = marker_set_edit(before, half);
+  ASSERT_TRUE(placed && std::holds_alternative<SetUnfinishedLandmark>(*placed));
+  EXPECT_EQ(std::get<SetUnfinishedLandmark>(*placed).landmark->position, Eigen::Vector3d(1, 2, 3));
+
+  Organ completed = before;
+  completed.markers.landmarks.push_back({"L1", {1, 2, 3}, {4, 5, 6}, false});
+  const auto complete = marker_set_edit(half, completed);
+  ASSERT_TRUE(complete && std::holds_alternative<SetMarkers>(*complete));
+  Project project;
+  project.organs.push_back(half);
+  apply_edit(project, *complete);
+  EXPECT_FALSE(project.organs[0].unfinished_landmark.has_value());
+  ASSERT_EQ(project.organs[0].markers.landmarks.size(), 1u);
+  EXPECT_EQ(project.organs[0].markers.landmarks[0].target, Eigen::Vector3d(4, 5, 6));
+}
+
 }  // namespace
 }  // namespace pf

@@ -32,6 +32,7 @@ Project project_in(const fs::path& dir) {
   triceps.name = "triceps longus";
   triceps.template_path = write_text(dir / "templates" / "triceps.vtu", "template");
   triceps.markers.icp = {{"only", {7, 8, 9}, false}};
+  triceps.unfinished_landmark = MarkerPoint{"half", {1.5, -2, 3.125}, false};
   project.organs = {biceps, triceps};
   project.bones = {{"humerus", write_text(dir / "bones" / "humerus.obj", "bone"),
                     write_text(dir / "bones" / "humerus_patient.obj", "bone"), true},
@@ -68,6 +69,12 @@ void expect_same_project(const Project& a, const Project& b) {
     for (std::size_t i = 0; i < x.attachment_bone_vertices.size(); ++i) {
       EXPECT_EQ(x.attachment_bone_vertices[i].bone, y.attachment_bone_vertices[i].bone);
       EXPECT_EQ(x.attachment_bone_vertices[i].vertex, y.attachment_bone_vertices[i].vertex);
+    }
+    ASSERT_EQ(x.unfinished_landmark.has_value(), y.unfinished_landmark.has_value());
+    if (x.unfinished_landmark) {
+      EXPECT_EQ(x.unfinished_landmark->label, y.unfinished_landmark->label);
+      EXPECT_EQ(x.unfinished_landmark->position, y.unfinished_landmark->position);
+      EXPECT_EQ(x.unfinished_landmark->locked, y.unfinished_landmark->locked);
     }
     ASSERT_EQ(x.markers.icp.size(), y.markers.icp.size());
     for (std::size_t i = 0; i < x.markers.icp.size(); ++i) {

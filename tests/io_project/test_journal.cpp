@@ -86,7 +86,7 @@ TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
       RemoveMarker{"biceps", MarkerKind::attachment, 0},
       ReplaceMarker{"biceps", MarkerKind::attachment, 2, pair, BoneVertex{"radius", 9}},
       InsertMarker{"triceps longus", MarkerKind::attachment, 0, pair, BoneVertex{}},
-      SetMarkers{"triceps longus", stroke, {{"radius", 1}, {"radius", 2}}}};
+      SetMarkers{"triceps longus", stroke, {{"radius", 1}, {"radius", 2}}, std::nullopt}};
   for (const ProjectEdit& edit : edits) {
     apply_edit(project, edit);
     journal.append(edit);
@@ -104,9 +104,39 @@ TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
   test::expect_same_project(project, read_project(file));
 
   // Bone vertices for another number of attachments are refused, leaving the organ as it was.
-  EXPECT_THROW(apply_edit(project, SetMarkers{"biceps", stroke, {{"radius", 1}}}),
+  EXPECT_THROW(apply_edit(project, SetMarkers{"biceps", stroke, {{"radius", 1}}, std::nullopt}),
                std::invalid_argument);
   EXPECT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
+}
+
+// A landmark's template point is clicked, then the app is killed before its scan point: the
+// restore gives back the half-placed pair; completing it is one edit.
+TEST(ProjectJournal, AHalfPlacedLandmarkIsRestored) {
+  const fs::path dir = fresh_folder("unfinished");
+  const std::string file = (dir / "hand.plasticfit").string();
+  Project project = test::project_in(dir);
+  save_project(file, project);
+  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+  const auto append = [&](const ProjectEdit& edit) {
+    apply_edit(project, edit);
+    journal.append(edit);
+  };
+  append(SetUnfinishedLandmark{"biceps", MarkerPoint{"L3", {0.1, 0.2, 0.3}, false}});
+  RestoredProject restored = restore_from_journal(journal_path_for(file));
+  ASSERT_TRUE(restored.project.organs[0].unfinished_landmark.has_value());
+  EXPECT_EQ(restored.project.organs[0].unfinished_landmark->label, "L3");
+  test::expect_same_project(project, restored.project);
+
+  MarkerSet completed = project.organs[0].markers;
+  completed.landmarks.push_back({"L3", {0.1, 0.2, 0.3}, {5, 6, 7}, false});
+  append(SetMarkers{"biceps", completed, project.organs[0].attachment_bone_vertices, std::nullopt});
+  append(SetUnfinishedLandmark{"triceps longus", std::nullopt});
+  restored = restore_from_journal(journal_path_for(file));
+  EXPECT_EQ(restored.edits, 3u);
+  EXPECT_FALSE(restored.project.organs[0].unfinished_landmark.has_value());
+  EXPECT_FALSE(restored.project.organs[1].unfinished_landmark.has_value());
+  EXPECT_EQ(restored.project.organs[0].markers.landmarks.back().target, Eigen::Vector3d(5, 6, 7));
+  test::expect_same_project(project, restored.project);
 }
 
 TEST(ProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
@@ -160,7 +190,7 @@ TEST(ProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
                                       "after it are not replayed"),
             std::string::npos);
   ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = SetMarkers{"triceps longus", {}, {}};
+  const ProjectEdit more = SetMarkers{"triceps longus", {}, {}, std::nullopt};
   apply_edit(project, more);
   resumed.append(more);
   const RestoredProject again = restore_from_journal(path);

@@ -43,6 +43,11 @@ TEST(ProjectFile, ReReadsIdenticallyAndRewritesTheSameText) {
   EXPECT_NE(text.find("\"version\": 1"), std::string::npos);
   EXPECT_NE(text.find("\"templates/biceps.obj\""), std::string::npos);  // relative
   EXPECT_NE(text.find("\"#12abff\""), std::string::npos);
+  // The landmark waiting for its scan point is no marker of the fit, but it is not lost.
+  EXPECT_NE(text.find("\"unfinished_landmark\""), std::string::npos);
+  ASSERT_TRUE(read.organs[1].unfinished_landmark.has_value());
+  EXPECT_EQ(read.organs[1].unfinished_landmark->position, Eigen::Vector3d(1.5, -2, 3.125));
+  EXPECT_FALSE(read.organs[0].unfinished_landmark.has_value());
 }
 
 // The .mrk.json files have no place for an attachment's bone vertex: the project keeps it, so a
@@ -187,6 +192,9 @@ TEST(ProjectFile, BrokenFilesGetAnErrorNamingTheFile) {
   expect("\"max_iterations_per_stage\": 7", "\"max_iterations_per_stage\": 7.5",
          {"max_iterations_per_stage", "whole number"});
   expect("\"name\": \"triceps longus\"", "\"name\": \"biceps\"", {"two organs are called"});
+  expect("\"label\": \"half\"", "\"label\": 3",
+         {"'organs[1].unfinished_landmark.label' must be a string"});
+  expect("3.125", "\"x\"", {"'organs[1].unfinished_landmark.template' must be [x, y, z]"});
   expect("812", "\"812\"",
          {"'organs[0].attachment_bone_vertices[0].vertices' must be a vertex number"});
   expect("\"bone\": \"humerus\"", "\"bone\": \"humerus\", \"vertex\": 1",

@@ -71,6 +71,12 @@ bool same_markers(const Organ& a, const Organ& b) {
          bone_vertices(a) == bone_vertices(b);
 }
 
+bool same_unfinished(const Organ& a, const Organ& b) {
+  const auto& x = a.unfinished_landmark;
+  const auto& y = b.unfinished_landmark;
+  return x.has_value() == y.has_value() && (!x || same(*x, *y));
+}
+
 // `edit` replayed onto `before` gives `after`: a single edit cannot express every change of
 // bone vertices, which then go as SetMarkers.
 bool replays(const ProjectEdit& edit, const Organ& before, const Organ& after) {
@@ -78,13 +84,16 @@ bool replays(const ProjectEdit& edit, const Organ& before, const Organ& after) {
   project.organs = {before};
   project.organs[0].name = after.name;
   apply_edit(project, edit);
-  return same_markers(project.organs[0], after);
+  return same_markers(project.organs[0], after) && same_unfinished(project.organs[0], after);
 }
 
 }  // namespace
 
 std::optional<ProjectEdit> marker_set_edit(const Organ& before, const Organ& after) {
-  if (same_markers(before, after)) return std::nullopt;
+  if (same_markers(before, after)) {
+    if (same_unfinished(before, after)) return std::nullopt;
+    return SetUnfinishedLandmark{after.name, after.unfinished_landmark};
+  }
   const MarkerSet& b = before.markers;
   const MarkerSet& a = after.markers;
   const bool landmarks = !same_lists(b.landmarks, a.landmarks);
@@ -98,7 +107,7 @@ std::optional<ProjectEdit> marker_set_edit(const Organ& before, const Organ& aft
       edit = single_edit(after, MarkerKind::attachment, b.attachments, a.attachments);
   }
   if (!edit || !replays(*edit, before, after))
-    edit = SetMarkers{after.name, a, after.attachment_bone_vertices};
+    edit = SetMarkers{after.name, a, after.attachment_bone_vertices, after.unfinished_landmark};
   return edit;
 }
 

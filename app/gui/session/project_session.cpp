@@ -48,6 +48,14 @@ MarkerDocument::Organ document_organ(const Organ& organ) {
   }
   for (const MarkerPoint& point : organ.markers.icp)
     result.markers[static_cast<int>(MarkerKind::icp)].push_back(MarkerRecord::fromPoint(point));
+  if (const auto& unfinished = organ.unfinished_landmark) {
+    MarkerRecord landmark;
+    landmark.kind = MarkerKind::landmark;
+    landmark.label = unfinished->label;
+    landmark.template_point = unfinished->position;
+    landmark.locked = unfinished->locked;
+    result.markers[static_cast<int>(MarkerKind::landmark)].push_back(landmark);
+  }
   return result;
 }
 
@@ -57,6 +65,9 @@ Organ marked_organ(const MarkerDocument& document, int organ) {
   marked.name = document.organName(organ).toStdString();
   marked.markers = document.markerSet(organ);
   marked.attachment_bone_vertices = document.attachmentBoneVertices(organ);
+  if (const MarkerRecord* pending = document.marker(document.pendingLandmark(organ)))
+    marked.unfinished_landmark =
+        MarkerPoint{pending->label, pending->template_point, pending->locked};
   return marked;
 }
 
@@ -119,6 +130,7 @@ Project ProjectSession::currentProject() const {
     const Organ marked = marked_organ(*document, o);
     organ.markers = marked.markers;
     organ.attachment_bone_vertices = marked.attachment_bone_vertices;
+    organ.unfinished_landmark = marked.unfinished_landmark;
     for (int m = 0; m < scene->meshCount(); ++m)
       if (scene->meshName(m) == document->organName(o)) {
         const QColor color = scene->meshColor(m);
