@@ -28,6 +28,15 @@ using test::expect_file_error;
 using test::fresh_folder;
 using test::read_text;
 
+// Each edit applied to `project` as the app does, and appended to `journal`.
+void apply_and_append(Project& project, ProjectJournal& journal,
+                      const std::vector<ProjectEdit>& edits) {
+  for (const ProjectEdit& edit : edits) {
+    apply_edit(project, edit);
+    journal.append(edit);
+  }
+}
+
 // The edits of a marking session, applied to `project` as the app would and journalled.
 void mark(Project& project, ProjectJournal& journal) {
   const std::vector<ProjectEdit> edits = {
@@ -41,23 +50,50 @@ void mark(Project& project, ProjectJournal& journal) {
                          s.max_iterations_per_stage = 3;
                          return s;
                        }()}};
-  for (const ProjectEdit& edit : edits) {
-    apply_edit(project, edit);
-    journal.append(edit);
-  }
+  apply_and_append(project, journal, edits);
 }
 
-TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
-  const fs::path dir = fresh_folder("replay");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+// The test project saved as hand.plasticfit in a folder of the test's own, its journal beside
+// it: where most journal tests start.
+class SavedProjectJournal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fresh_folder(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    file = (dir / "hand.plasticfit").string();
+    journal_path = journal_path_for(file);
+    project = test::project_in(dir);
+    save_project(file, project);
+  }
+
+  ProjectJournal startJournal(JournalIo io = JournalIo::system()) const {
+    return ProjectJournal::start(journal_path, file, std::move(io));
+  }
+
+  // A marking session (mark()) whose journal then ends as a killed app leaves it.
+  void markThenCrash() {
+    ProjectJournal journal = startJournal();
+    mark(project, journal);
+  }
+
+  // Marking goes on after a restore with `edit`: what the next restore gives.
+  RestoredProject resumeWith(const ProjectEdit& edit) {
+    ProjectJournal resumed = ProjectJournal::resume(journal_path);
+    apply_and_append(project, resumed, {edit});
+    return restore_from_journal(journal_path);
+  }
+
+  fs::path dir;
+  std::string file, journal_path;
+  Project project;  // as saved, then as edited
+};
+
+TEST_F(SavedProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
+  ProjectJournal journal = startJournal();
   EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
   mark(project, journal);
 
-  ASSERT_TRUE(journal_has_unsaved_edits(journal_path_for(file)));
-  const RestoredProject restored = restore_from_journal(journal_path_for(file));
+  ASSERT_TRUE(journal_has_unsaved_edits(journal_path));
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.project_path, file);
   EXPECT_EQ(restored.edits, 5u);
   EXPECT_TRUE(restored.warnings.empty());
@@ -67,17 +103,13 @@ TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
 
   save_project(file, project);
   journal.restart(file);
-  EXPECT_FALSE(journal_has_unsaved_edits(journal_path_for(file)));
+  EXPECT_FALSE(journal_has_unsaved_edits(journal_path));
   test::expect_same_project(project, read_project(file));
 }
 
 // "Load patient bone (same vertex order)" after a restore needs every attachment's bone vertex.
-TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
-  const fs::path dir = fresh_folder("bone_vertices");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+TEST_F(SavedProjectJournal, AttachmentsKeepTheirBoneVertices) {
+  ProjectJournal journal = startJournal();
   const MarkerPair pair{"painted", {3, 2, 1}, {3, 2, 1.5}, false};
   MarkerSet stroke;
   stroke.attachments = {pair, pair};
@@ -87,16 +119,13 @@ TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
       ReplaceMarker{"biceps", MarkerKind::attachment, 2, pair, BoneVertex{"radius", 9}},
       InsertMarker{"triceps longus", MarkerKind::attachment, 0, pair, BoneVertex{}},
       SetMarkers{"triceps longus", stroke, {{"radius", 1}, {"radius", 2}}, std::nullopt}};
-  for (const ProjectEdit& edit : edits) {
-    apply_edit(project, edit);
-    journal.append(edit);
-  }
+  apply_and_append(project, journal, edits);
   const std::vector<BoneVertex> biceps = {{"humerus", 7}, {"humerus", 813}, {"radius", 9}};
   ASSERT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
   for (std::size_t i = 0; i < biceps.size(); ++i)
     EXPECT_EQ(project.organs[0].attachment_bone_vertices[i], biceps[i]);
 
-  const RestoredProject restored = restore_from_journal(journal_path_for(file));
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, edits.size());
   EXPECT_TRUE(restored.warnings.empty());
   test::expect_same_project(project, restored.project);
@@ -111,27 +140,22 @@ TEST(ProjectJournal, AttachmentsKeepTheirBoneVertices) {
 
 // A landmark's template point is clicked, then the app is killed before its scan point: the
 // restore gives back the half-placed pair; completing it is one edit.
-TEST(ProjectJournal, AHalfPlacedLandmarkIsRestored) {
-  const fs::path dir = fresh_folder("unfinished");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
-  const auto append = [&](const ProjectEdit& edit) {
-    apply_edit(project, edit);
-    journal.append(edit);
-  };
-  append(SetUnfinishedLandmark{"biceps", MarkerPoint{"L3", {0.1, 0.2, 0.3}, false}});
-  RestoredProject restored = restore_from_journal(journal_path_for(file));
+TEST_F(SavedProjectJournal, AHalfPlacedLandmarkIsRestored) {
+  ProjectJournal journal = startJournal();
+  apply_and_append(project, journal,
+                   {SetUnfinishedLandmark{"biceps", MarkerPoint{"L3", {0.1, 0.2, 0.3}, false}}});
+  RestoredProject restored = restore_from_journal(journal_path);
   ASSERT_TRUE(restored.project.organs[0].unfinished_landmark.has_value());
   EXPECT_EQ(restored.project.organs[0].unfinished_landmark->label, "L3");
   test::expect_same_project(project, restored.project);
 
   MarkerSet completed = project.organs[0].markers;
   completed.landmarks.push_back({"L3", {0.1, 0.2, 0.3}, {5, 6, 7}, false});
-  append(SetMarkers{"biceps", completed, project.organs[0].attachment_bone_vertices, std::nullopt});
-  append(SetUnfinishedLandmark{"triceps longus", std::nullopt});
-  restored = restore_from_journal(journal_path_for(file));
+  apply_and_append(
+      project, journal,
+      {SetMarkers{"biceps", completed, project.organs[0].attachment_bone_vertices, std::nullopt},
+       SetUnfinishedLandmark{"triceps longus", std::nullopt}});
+  restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 3u);
   EXPECT_FALSE(restored.project.organs[0].unfinished_landmark.has_value());
   EXPECT_FALSE(restored.project.organs[1].unfinished_landmark.has_value());
@@ -139,61 +163,37 @@ TEST(ProjectJournal, AHalfPlacedLandmarkIsRestored) {
   test::expect_same_project(project, restored.project);
 }
 
-TEST(ProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
-  const fs::path dir = fresh_folder("torn");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  {
-    ProjectJournal journal = ProjectJournal::start(path, file);
-    mark(project, journal);
-  }
+TEST_F(SavedProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
+  markThenCrash();
   // A sixth record cut short by the crash.
-  std::ofstream(path, std::ios::app) << R"({"edit":"insert_marker","organ":"bic)";
+  std::ofstream(journal_path, std::ios::app) << R"({"edit":"insert_marker","organ":"bic)";
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   ASSERT_EQ(restored.warnings.size(), 1u);
   EXPECT_NE(restored.warnings[0].find("line 7 is a torn record"), std::string::npos);
   test::expect_same_project(project, restored.project);
 
   // Marking goes on after the restore: the torn tail is cut off, not built upon.
-  ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = RemoveMarker{"biceps", MarkerKind::icp, 0};
-  apply_edit(project, more);
-  resumed.append(more);
-  const RestoredProject again = restore_from_journal(path);
+  const RestoredProject again = resumeWith(RemoveMarker{"biceps", MarkerKind::icp, 0});
   EXPECT_EQ(again.edits, 6u);
   EXPECT_TRUE(again.warnings.empty());
   test::expect_same_project(project, again.project);
 }
 
-TEST(ProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
-  const fs::path dir = fresh_folder("bad_line");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  {
-    ProjectJournal journal = ProjectJournal::start(path, file);
-    mark(project, journal);
-  }
-  std::ofstream(path, std::ios::app)
+TEST_F(SavedProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
+  markThenCrash();
+  std::ofstream(journal_path, std::ios::app)
       << "{\"edit\": \"paint\"}\n"
       << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":0})"
       << "\n";
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   ASSERT_EQ(restored.warnings.size(), 1u);
   EXPECT_NE(restored.warnings[0].find("line 7 is not an edit (unknown edit 'paint'); the edits "
                                       "after it are not replayed"),
             std::string::npos);
-  ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = SetMarkers{"triceps longus", {}, {}, std::nullopt};
-  apply_edit(project, more);
-  resumed.append(more);
-  const RestoredProject again = restore_from_journal(path);
+  const RestoredProject again = resumeWith(SetMarkers{"triceps longus", {}, {}, std::nullopt});
   EXPECT_EQ(again.edits, 6u);
   EXPECT_TRUE(again.warnings.empty());
   test::expect_same_project(project, again.project);
@@ -226,11 +226,7 @@ TEST(ProjectJournal, RestoresAProjectNeverSaved) {
   EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
 }
 
-TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
-  const fs::path dir = fresh_folder("full");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
+TEST_F(SavedProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
   const int full = ::open("/dev/full", O_WRONLY);
   ASSERT_GE(full, 0);
   bool disk_full = false;
@@ -243,15 +239,15 @@ TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
     if (full_calls++ % 2 == 0) return system_write(fd, data, size / 2);
     return ::write(full, data, size);
   };
-  const std::string path = journal_path_for(file);
-  ProjectJournal journal = ProjectJournal::start(path, file, io);
+  ProjectJournal journal = startJournal(io);
   mark(project, journal);
   disk_full = true;
   const ProjectEdit lost = RemoveMarker{"biceps", MarkerKind::icp, 0};
-  expect_file_error([&] { journal.append(lost); }, path, {"No space left on device", "save"});
-  EXPECT_EQ(read_text(path).back(), '\n');  // the half-written line was cut off again
+  expect_file_error([&] { journal.append(lost); }, journal_path,
+                    {"No space left on device", "save"});
+  EXPECT_EQ(read_text(journal_path).back(), '\n');  // the half-written line was cut off again
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   EXPECT_TRUE(restored.warnings.empty());
   test::expect_same_project(project, restored.project);
@@ -259,16 +255,11 @@ TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
   disk_full = false;  // room again: the edit the user made goes in after the others
   apply_edit(project, lost);
   journal.append(lost);
-  test::expect_same_project(project, restore_from_journal(path).project);
+  test::expect_same_project(project, restore_from_journal(journal_path).project);
   ::close(full);
 }
 
-TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
-  const fs::path dir = fresh_folder("kill");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
+TEST_F(SavedProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   int done[2];
   ASSERT_EQ(::pipe(done), 0);
   const pid_t child = ::fork();
@@ -276,7 +267,7 @@ TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   if (child == 0) {
     // The app marking: one ICP marker after another, each acknowledged once appended.
     ::close(done[0]);
-    ProjectJournal journal = ProjectJournal::start(path, file);
+    ProjectJournal journal = startJournal();
     for (int i = 0;; ++i) {
       journal.append(InsertMarker{"biceps",
                                   MarkerKind::icp,
@@ -298,7 +289,7 @@ TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   ::close(done[0]);
   ASSERT_TRUE(WIFSIGNALED(status));
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_GE(restored.edits, static_cast<std::size_t>(acknowledged));
   EXPECT_LE(restored.edits, static_cast<std::size_t>(acknowledged) + 1);
   const auto& icp = restored.project.organs[0].markers.icp;
@@ -330,17 +321,12 @@ TEST(ProjectJournal, AMistypedHeaderFieldIsNamed) {
                     "its header's 'project' is [2], not a text");
 }
 
-TEST(ProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
-  const fs::path dir = fresh_folder("stale");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  ProjectJournal journal = ProjectJournal::start(path, file);
+TEST_F(SavedProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
+  ProjectJournal journal = startJournal();
   journal.append(RemoveMarker{"deltoid", MarkerKind::icp, 0});
   journal.append(RemoveMarker{"biceps", MarkerKind::icp, 9});
   journal.append(RemoveMarker{"biceps", MarkerKind::icp, 0});
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 1u);
   ASSERT_EQ(restored.warnings.size(), 2u);
   EXPECT_NE(restored.warnings[0].find("no organ 'deltoid'"), std::string::npos);
