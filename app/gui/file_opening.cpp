@@ -73,13 +73,15 @@ bool MainWindow::openVolume(const QString& path, const QString& series_uid) {
   return true;
 }
 
-bool MainWindow::openMesh(const QString& path) {
+bool MainWindow::openMesh(const QString& path, const QString& name) {
   statusBar()->showMessage(QString("Reading %1...").arg(path));
   try {
     const BusyCursor busy;
     const Mesh mesh = read_mesh(path.toStdString());
-    marking_->noteMeshFile(path);
-    scene_->addMesh(mesh, QFileInfo(path).fileName());
+    const QString mesh_name =
+        name.isEmpty() ? marking_->uniqueMeshName(QFileInfo(path).fileName()) : name;
+    marking_->noteMeshFile(mesh_name, path);
+    scene_->addMesh(mesh, mesh_name);
   } catch (const std::exception& error) {
     reportError(QString("Could not open the mesh.\n%1").arg(QString::fromStdString(error.what())));
     return false;

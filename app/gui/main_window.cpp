@@ -66,8 +66,9 @@ MainWindow::MainWindow(QWidget* parent)
     connect(views_->sliceView(orientation), &SliceView::hovered, this, &MainWindow::showHovered);
 
   createMenus();
-  marking_ = new MarkingWorkbench(this, scene_, views_,
-                                  [this](const QString& path) { return openMesh(path); });
+  marking_ = new MarkingWorkbench(
+      this, scene_, views_,
+      [this](const QString& path, const QString& name) { return openMesh(path, name); });
   connect(marking_, &MarkingWorkbench::error, this, &MainWindow::reportError);
   connect(marking_, &MarkingWorkbench::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });

@@ -45,7 +45,9 @@ class MainWindow : public QMainWindow {
 
   // Each returns false after telling the user why (a message box naming the file).
   bool openVolume(const QString& path, const QString& series_uid = {});
-  bool openMesh(const QString& path);
+  // The mesh is named `name` in the views, the marker document and the project (default: a
+  // name made unique from the file's).
+  bool openMesh(const QString& path, const QString& name = {});
   bool openPath(const QString& path);  // a scan, a mesh or a project, by its name
   bool openDemo();
   // A `plasticfit-cli fit` case (folder or JSON): its template and markers into the marker

@@ -7,6 +7,7 @@
 #include "app/gui/marking/marker_list_dock.h"
 #include "app/gui/marking/marker_table_model.h"
 #include "app/gui/marking/marking_workbench.h"
+#include "app/gui/session/project_session.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
@@ -92,22 +93,15 @@ class GuiMarkedFitTest : public QObject {
 
   void aFitCaseOpensForMarkingAndFitting() {
     const QString folder = output_dir + "/case";
-    QDir().mkpath(folder);
-    write_mesh((folder + "/template.obj").toStdString(), test::icosphere(2, kRadius));
-    std::vector<MarkerPoint> icp;
-    const Mesh directions = test::icosphere(0, 1.0);
-    for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
-      icp.push_back(
-          {"p" + std::to_string(v), 1.1 * kRadius * directions.vertices.row(v).transpose()});
-    write_point_csv((folder + "/icp.csv").toStdString(), icp);
+    const std::vector<MarkerPoint> icp = writeCase(folder, 1.1);
 
     MainWindow window;
     QVERIFY(window.openFitCase(folder));
     MarkerDocument* document = window.marking()->document();
-    const int organ = document->organIndex("template.obj");
+    const int organ = document->organIndex("case");  // named after its folder
     QVERIFY(organ >= 0);
     QCOMPARE(document->markers(organ, MarkerKind::icp).size(), icp.size());
-    QVERIFY(window.fitting()->job());
+    QTRY_VERIFY_WITH_TIMEOUT(window.fitting()->job(), 60000);  // the template loads meanwhile
     QCOMPARE(window.fitting()->job()->input->icp_targets.size(), icp.size());
     // Run takes the markers as they are now: one removed before running.
     document->removeMarkers({document->markers(organ, MarkerKind::icp).front().id});
@@ -116,6 +110,39 @@ class GuiMarkedFitTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(runner->hasResult() && !runner->isRunning(), 120000);
     QCOMPARE(runner->input()->icp_targets.size(), icp.size() - 1);
     for (const MarkerRecord& m : document->markers(organ, MarkerKind::icp)) QVERIFY(m.hasError());
+  }
+
+  // Both cases' templates are called template.obj: they are still two organs, each with its
+  // own markers, also once saved as a project and reopened.
+  void twoFitCasesWithOneTemplateNameAreTwoOrgans() {
+    const std::vector<MarkerPoint> left = writeCase(output_dir + "/two/left_kidney", 1.1);
+    const std::vector<MarkerPoint> right = writeCase(output_dir + "/two/right_kidney", 1.3);
+    writeCase(output_dir + "/two/again/left_kidney", 1.2);
+    const std::vector<std::pair<QString, std::size_t>> expected = {
+        {"left_kidney", left.size()}, {"right_kidney", right.size()}, {"left_kidney (2)", 12}};
+    const QString project = output_dir + "/two/kidneys.plasticfit";
+    {
+      MainWindow window;
+      for (const char* folder :
+           {"/two/left_kidney", "/two/right_kidney", "/two/again/left_kidney"})
+        QVERIFY(window.openFitCase(output_dir + folder));
+      expectOrgans(window, expected);
+      const MarkerDocument* document = window.marking()->document();
+      QVERIFY(
+          document->markers(document->organIndex("right_kidney"), MarkerKind::icp)[0].position ==
+          right[0].position);
+      QVERIFY(window.session()->saveProject(project));
+      window.session()->endSession();
+    }
+    MainWindow reopened;
+    QVERIFY(reopened.session()->openProject(project));
+    expectOrgans(reopened, expected);
+    const MarkerDocument* document = reopened.marking()->document();
+    QVERIFY(document->markers(document->organIndex("right_kidney"), MarkerKind::icp)[0].position ==
+            right[0].position);
+    QCOMPARE(reopened.marking()->meshFile("left_kidney (2)"),
+             QFileInfo(output_dir + "/two/again/left_kidney/template.obj").absoluteFilePath());
+    reopened.session()->endSession();
   }
 
   void demoHasTheBrainIcpMarkers() {
@@ -129,6 +156,35 @@ class GuiMarkedFitTest : public QObject {
   }
 
  private:
+  // A fit case folder: template.obj (the sphere) and twelve ICP markers `scale` x its radius out.
+  static std::vector<MarkerPoint> writeCase(const QString& folder, double scale) {
+    QDir().mkpath(folder);
+    write_mesh((folder + "/template.obj").toStdString(), test::icosphere(2, kRadius));
+    std::vector<MarkerPoint> icp;
+    const Mesh directions = test::icosphere(0, 1.0);
+    for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
+      icp.push_back(
+          {"p" + std::to_string(v), scale * kRadius * directions.vertices.row(v).transpose()});
+    write_point_csv((folder + "/icp.csv").toStdString(), icp);
+    return icp;
+  }
+
+  // The window's organs, in order, by name with their number of ICP markers, each on a mesh of
+  // its own.
+  static void expectOrgans(MainWindow& window,
+                           const std::vector<std::pair<QString, std::size_t>>& expected) {
+    const MarkerDocument* document = window.marking()->document();
+    QCOMPARE(document->organCount(), static_cast<int>(expected.size()));
+    for (std::size_t o = 0; o < expected.size(); ++o) {
+      QCOMPARE(document->organName(static_cast<int>(o)), expected[o].first);
+      QCOMPARE(document->markers(static_cast<int>(o), MarkerKind::icp).size(), expected[o].second);
+      int meshes = 0;
+      for (int m = 0; m < window.scene()->meshCount(); ++m)
+        meshes += window.scene()->meshName(m) == expected[o].first;
+      QCOMPARE(meshes, 1);
+    }
+  }
+
   QString scan_path_, template_path_;
 };
 

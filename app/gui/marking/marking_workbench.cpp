@@ -43,7 +43,7 @@ int incomplete_landmarks(const MarkerDocument& document, int organ) {
 }  // namespace
 
 MarkingWorkbench::MarkingWorkbench(QMainWindow* window, ViewerScene* scene, FourUpView* views,
-                                   std::function<bool(const QString&)> open_mesh)
+                                   std::function<bool(const QString&, const QString&)> open_mesh)
     : QObject(window),
       window_(window),
       scene_(scene),
@@ -151,8 +151,19 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
   bar->insertMenu(before, markers);
 }
 
-void MarkingWorkbench::noteMeshFile(const QString& path) {
-  mesh_files_[QFileInfo(path).fileName()] = QFileInfo(path).absoluteFilePath();
+QString MarkingWorkbench::uniqueMeshName(const QString& wanted) const {
+  const auto taken = [this](const QString& name) {
+    for (int m = 0; m < scene_->meshCount(); ++m)
+      if (scene_->meshName(m) == name) return true;
+    return false;
+  };
+  QString name = wanted;
+  for (int n = 2; taken(name); ++n) name = QString("%1 (%2)").arg(wanted).arg(n);
+  return name;
+}
+
+void MarkingWorkbench::noteMeshFile(const QString& mesh_name, const QString& path) {
+  mesh_files_[mesh_name] = QFileInfo(path).absoluteFilePath();
 }
 
 QString MarkingWorkbench::meshFile(const QString& mesh_name) const {
@@ -252,17 +263,21 @@ bool MarkingWorkbench::openFitCase(const QString& path) {
     return false;
   }
   const QString template_path = QString::fromStdString(fit_case.template_path);
-  if (!open_mesh_(template_path)) return false;
-  const int organ = document_->addOrgan(QFileInfo(template_path).fileName());
+  const QFileInfo case_file(path);
+  const QString name =
+      uniqueMeshName(case_file.isDir() ? QDir(path).dirName() : case_file.absoluteDir().dirName());
+  if (!open_mesh_(template_path, name)) return false;
+  const int organ = document_->addOrgan(name);
   tools_->setActiveOrgan(organ);
   document_->importMarkers(organ, fit_case.markers, QFileInfo(path).fileName());
   emit message(QString("Fit case %1 opened").arg(path));
   return true;
 }
 
-bool MarkingWorkbench::openBoneMesh(const QString& path) {
-  tools_->addBone(QFileInfo(path).fileName());
-  if (!open_mesh_(path)) return false;
+bool MarkingWorkbench::openBoneMesh(const QString& path, const QString& name) {
+  const QString bone = uniqueMeshName(name.isEmpty() ? QFileInfo(path).fileName() : name);
+  tools_->addBone(bone);
+  if (!open_mesh_(path, bone)) return false;
   emit bonesChanged();
   return true;
 }

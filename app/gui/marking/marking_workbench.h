@@ -27,9 +27,10 @@ class MarkingWorkbench : public QObject {
   Q_OBJECT
 
  public:
-  // `open_mesh` opens a template or bone mesh file in the window (false: it told the user why).
+  // `open_mesh(path, name)` opens a template or bone mesh file in the window as the mesh
+  // `name` (false: it told the user why).
   MarkingWorkbench(QMainWindow* window, ViewerScene* scene, FourUpView* views,
-                   std::function<bool(const QString&)> open_mesh);
+                   std::function<bool(const QString&, const QString&)> open_mesh);
   ~MarkingWorkbench() override;
 
   MarkerDocument* document() const { return document_; }
@@ -38,9 +39,14 @@ class MarkingWorkbench : public QObject {
   MarkerDisplay* display() const { return display_; }
   QToolBar* toolBar() const { return toolbar_; }
 
+  // Meshes are known by name: an organ's is its key in the marker document and the project, a
+  // bone's is what its attachments name. `wanted` itself when no open mesh has that name yet
+  // (a template opened again finds its organ's markers), else "wanted (2)", "wanted (3)", ...:
+  // two fit cases with a template.obj stay two organs.
+  QString uniqueMeshName(const QString& wanted) const;
   // The window tells which file a mesh came from (to put the template into an exported case,
   // and the meshes into a project).
-  void noteMeshFile(const QString& path);
+  void noteMeshFile(const QString& mesh_name, const QString& path);
   QString meshFile(const QString& mesh_name) const;  // absolute; empty: not from a file
   QStringList boneNames() const;                     // the open bones, in scene order
   QString patientBoneFile(const QString& bone_name) const;
@@ -51,9 +57,11 @@ class MarkingWorkbench : public QObject {
   // landmarks.csv, icp.csv, attachments.csv of the active organ in `folder`, plus the template
   // (as template.<ext>) when the folder has none: a case `plasticfit-cli fit` runs.
   bool exportCase(const QString& folder);
-  // A case as `plasticfit-cli fit` reads it (folder or JSON): its template and its markers.
+  // A case as `plasticfit-cli fit` reads it (folder or JSON): its template and its markers, as
+  // an organ named after the case folder.
   bool openFitCase(const QString& path);
-  bool openBoneMesh(const QString& path);
+  // A bone named `name` (default: after its file).
+  bool openBoneMesh(const QString& path, const QString& name = {});
   // The patient's bone with the same vertex order as the open bone `bone_name`.
   bool loadPatientBone(const QString& bone_name, const QString& path);
 
@@ -73,7 +81,7 @@ class MarkingWorkbench : public QObject {
   QMainWindow* window_;
   ViewerScene* scene_;
   FourUpView* views_;
-  std::function<bool(const QString&)> open_mesh_;
+  std::function<bool(const QString&, const QString&)> open_mesh_;
   MarkerDocument* document_;
   MarkerDisplay* display_;
   MarkingTools* tools_;

@@ -235,11 +235,13 @@ void ProjectSession::applyProject(const Project& project) {
   if (!project.scan.path.empty())
     window_->openVolume(QString::fromStdString(project.scan.path),
                         QString::fromStdString(project.scan.series_uid));
+  // Organs and bones are known by the project's names (two templates may share a file name).
   for (const Organ& organ : project.organs)
     if (QFileInfo::exists(QString::fromStdString(organ.template_path)))
-      window_->openMesh(QString::fromStdString(organ.template_path));
+      window_->openMesh(QString::fromStdString(organ.template_path),
+                        QString::fromStdString(organ.name));
   for (const Bone& bone : project.bones) {
-    marking_->openBoneMesh(QString::fromStdString(bone.mesh));
+    marking_->openBoneMesh(QString::fromStdString(bone.mesh), QString::fromStdString(bone.name));
     if (!bone.patient_mesh.empty())
       marking_->loadPatientBone(QString::fromStdString(bone.name),
                                 QString::fromStdString(bone.patient_mesh));
