@@ -24,7 +24,9 @@
 #include <QComboBox>
 #include <QDir>
 #include <QProcess>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QTimer>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
@@ -116,8 +118,68 @@ class GuiFittingTest : public QObject {
     QVERIFY(!fitting()->panel()->runButton()->isEnabled());
   }
 
+  // Tetrahedralizing a template takes seconds on a big one: it runs in the background, with a
+  // busy bar, Run waiting for it, and the event loop (timers, repaints, clicks) going on.
+  void the_app_stays_responsive_while_a_template_loads() {
+    const QString dir = output_dir + "/big_template_case";
+    QDir(dir).removeRecursively();
+    QDir().mkpath(dir);
+    write_mesh((dir + "/template.obj").toStdString(), test::icosphere(4, 20.0));
+    const Mesh directions = test::icosphere(0, 1.0);
+    std::vector<MarkerPoint> icp;
+    for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
+      icp.push_back({"p" + std::to_string(v), 22.0 * directions.vertices.row(v).transpose()});
+    write_point_csv((dir + "/icp.csv").toStdString(), icp);
+
+    QProgressBar* busy = fitting()->panel()->findChild<QProgressBar*>("fit_progress");
+    QVERIFY(busy);
+    int ticks_while_loading = 0;
+    bool busy_shown = false, run_disabled = true;
+    QTimer timer;
+    connect(&timer, &QTimer::timeout, this, [&] {
+      if (!fitting()->isLoading()) return;
+      ++ticks_while_loading;
+      busy_shown = busy_shown || busy->maximum() == 0;
+      run_disabled = run_disabled && !fitting()->panel()->runButton()->isEnabled();
+    });
+    timer.start(5);
+    QVERIFY(fitting()->openFitCase(dir));
+    QVERIFY(
+        fitting()->isLoading());  // openFitCase returned before the template was tetrahedralized
+    QVERIFY(fitting()->panel()->statusText().contains("Loading the template template.obj"));
+    save(window_->grab().toImage(), "0_template_loading");
+    QTRY_VERIFY_WITH_TIMEOUT(!fitting()->isLoading(), 120000);
+    timer.stop();
+    QVERIFY2(ticks_while_loading >= 1, "no timer fired while the template loaded");
+    QVERIFY(busy_shown);
+    QVERIFY(run_disabled);
+    QVERIFY(fitting()->job());
+    QVERIFY(fitting()->job()->input->tet_mesh.tets.rows() > 1000);
+    QCOMPARE(fitting()->job()->input->icp_targets.size(), icp.size());
+    QCOMPARE(busy->maximum(), 1);
+    QVERIFY(fitting()->panel()->runButton()->isEnabled());
+  }
+
+  void a_broken_template_is_named_once_it_has_failed_to_load() {
+    const QString dir = output_dir + "/broken_template_case";
+    QDir(dir).removeRecursively();
+    QDir().mkpath(dir);
+    QFile broken(dir + "/template.obj");
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    broken.close();
+    write_point_csv((dir + "/icp.csv").toStdString(), {{"p", {1, 2, 3}}});
+    QVERIFY(fitting()->openFitCase(dir));
+    QTRY_VERIFY_WITH_TIMEOUT(!fitting()->isLoading(), 60000);
+    QVERIFY(!fitting()->job());
+    QVERIFY2(fitting()->lastError().contains("Could not load the template") &&
+                 fitting()->lastError().contains(dir + "/template.obj"),
+             qPrintable(fitting()->lastError()));
+    QVERIFY(!fitting()->panel()->runButton()->isEnabled());
+  }
+
   void runs_a_fit_from_the_panel_while_the_slices_scroll() {
-    QVERIFY(fitting()->openFitCase(fine_case_));
+    QVERIFY(openCase(fine_case_));
     QVERIFY(fitting()->panel()->runButton()->isEnabled());
     save(window_->grab().toImage(), "1_case_opened");
     QSignalSpy progressed(fitting()->runner(), &FitRunner::progressed);
@@ -164,7 +226,7 @@ class GuiFittingTest : public QObject {
   }
 
   void cancel_keeps_the_best_shape() {
-    QVERIFY(fitting()->openFitCase(fine_case_));
+    QVERIFY(openCase(fine_case_));
     FitRunner* runner = fitting()->runner();
     std::vector<Vertices> shapes;
     connect(runner, &FitRunner::progressed, this, [&](const FitIteration&, const Vertices& shape) {
@@ -193,7 +255,7 @@ class GuiFittingTest : public QObject {
   }
 
   void overlays_render_and_colourings_switch() {
-    QVERIFY(fitting()->openFitCase(coarse_case_));
+    QVERIFY(openCase(coarse_case_));
     QSignalSpy finished(fitting()->runner(), &FitRunner::finished);
     QVERIFY(fitting()->runFit());
     QVERIFY(finished.wait(120000));
@@ -262,7 +324,7 @@ class GuiFittingTest : public QObject {
   }
 
   void exports_every_format_and_rereads_them() {
-    QVERIFY(fitting()->openFitCase(coarse_case_));
+    QVERIFY(openCase(coarse_case_));
     QSignalSpy finished(fitting()->runner(), &FitRunner::finished);
     QVERIFY(fitting()->runFit());
     QVERIFY(finished.wait(120000));
@@ -314,13 +376,13 @@ class GuiFittingTest : public QObject {
     QVERIFY(!fitting()->exportResult(output_dir + "/export/result.xyz"));
     QVERIFY2(fitting()->lastError().contains("result.xyz"), qPrintable(fitting()->lastError()));
     // Another case opened: nothing to export until it is fitted.
-    QVERIFY(fitting()->openFitCase(fine_case_));
+    QVERIFY(openCase(fine_case_));
     QVERIFY(!fitting()->exportResult(output_dir + "/export/not_fitted.obj"));
     QVERIFY(!QFile::exists(output_dir + "/export/not_fitted.obj"));
   }
 
   void the_apps_fit_equals_the_clis() {
-    QVERIFY(fitting()->openFitCase(coarse_case_));
+    QVERIFY(openCase(coarse_case_));
     QSignalSpy finished(fitting()->runner(), &FitRunner::finished);
     QTest::mouseClick(fitting()->panel()->runButton(), Qt::LeftButton);
     QVERIFY(finished.wait(120000));
@@ -343,6 +405,13 @@ class GuiFittingTest : public QObject {
 
  private:
   FittingUi* fitting() const { return window_->fitting(); }
+
+  // Opens the case and waits for its template to load.
+  bool openCase(const QString& path) {
+    if (!fitting()->openFitCase(path)) return false;
+    return QTest::qWaitFor([this] { return !fitting()->isLoading(); }, 120000) &&
+           fitting()->job() != nullptr;
+  }
 
   QString coarse_case_, fine_case_;
   std::unique_ptr<MainWindow> window_;

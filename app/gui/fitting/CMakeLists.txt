@@ -13,6 +13,7 @@ add_library(pf_gui_fitting STATIC
   fitting_ui.cpp
   overlay_controls.cpp
   plot_widget.cpp
+  template_loader.cpp
 )
 set_target_properties(pf_gui_fitting PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_fitting PUBLIC ${PROJECT_SOURCE_DIR})

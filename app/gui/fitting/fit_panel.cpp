@@ -79,6 +79,12 @@ void FitPanel::setRunning(bool running) {
   }
 }
 
+void FitPanel::showLoading(const QString& what) {
+  progress_->setRange(0, what.isEmpty() ? 1 : 0);
+  progress_->setValue(0);
+  status_->setText(what);
+}
+
 void FitPanel::showIteration(const FitIteration& iteration, int done, int max_iterations) {
   progress_->setRange(0, std::max(1, max_iterations));
   progress_->setValue(std::min(done, max_iterations));

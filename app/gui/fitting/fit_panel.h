@@ -28,6 +28,8 @@ class FitPanel : public QWidget {
   // What is loaded ("" disables Run).
   void setJobName(const QString& name);
   void setRunning(bool running);
+  // A template loading in the background (`what` says which; empty: done): a busy bar.
+  void showLoading(const QString& what);
   // One iteration of a fit of at most `max_iterations` iterations in all stages.
   void showIteration(const FitIteration& iteration, int done, int max_iterations);
   void showOutcome(const FitResult& result, double seconds);

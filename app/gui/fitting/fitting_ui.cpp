@@ -7,6 +7,7 @@
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fit_settings_form.h"
 #include "app/gui/fitting/overlay_controls.h"
+#include "app/gui/fitting/template_loader.h"
 #include "core/fit_defaults.h"
 #include "viewers/viewer_scene.h"
 
@@ -25,7 +26,6 @@
 #include <QVBoxLayout>
 
 #include <exception>
-#include <sstream>
 
 namespace pf {
 namespace {
@@ -46,12 +46,23 @@ FittingUi::FittingUi(QMainWindow* window, ViewerScene* scene, QMenu* file_menu)
       window_(window),
       scene_(scene),
       runner_(new FitRunner(this)),
+      loader_(new TemplateLoader(this)),
       review_(new FitReview(scene, this)) {
   createDocks();
   createMenus(file_menu);
   connectRunner();
+  connect(loader_, &TemplateLoader::loaded, this, &FittingUi::finishLoading);
+  connect(loader_, &TemplateLoader::failed, this, [this](const QString& message) {
+    if (startNextCase()) return;
+    run_when_loaded_ = false;
+    panel_->showLoading({});
+    updateActions();
+    reportError("Could not load the template.\n" + message);
+  });
   updateActions();
 }
+
+bool FittingUi::isLoading() const { return loader_->isLoading(); }
 
 FittingUi::~FittingUi() = default;
 
@@ -154,7 +165,8 @@ void FittingUi::connectRunner() {
 
 void FittingUi::updateActions() {
   const bool running = runner_->isRunning();
-  const bool can_run = (job_ || (case_source_ && marked_case_ready_)) && !running;
+  const bool can_run =
+      (job_ || (case_source_ && marked_case_ready_)) && !running && !loader_->isLoading();
   run_action_->setEnabled(can_run);
   cancel_action_->setEnabled(running);
   export_menu_->setEnabled(job_fitted_ && !running);
@@ -167,19 +179,56 @@ bool FittingUi::openFitCase(const QString& path) {
     reportError("A fit is running: cancel it before opening another case.");
     return false;
   }
-  window_->statusBar()->showMessage(QString("Reading the fit case %1...").arg(path));
-  std::ostringstream notes;
+  FitCase fit_case;
   try {
-    if (!setJob(load_fit_job(path.toStdString(), notes))) return false;
+    fit_case = read_fit_case(path.toStdString());
   } catch (const std::exception& error) {
     reportError(
         QString("Could not open the fit case.\n%1").arg(QString::fromStdString(error.what())));
     return false;
   }
-  const QString note = QString::fromStdString(notes.str()).trimmed();
-  window_->statusBar()->showMessage(note.isEmpty() ? QString("Opened the fit case %1").arg(path)
-                                                   : note);
+  return startLoading(std::move(fit_case), false);
+}
+
+bool FittingUi::startLoading(FitCase fit_case, bool run_when_loaded) {
+  const QString name = QString::fromStdString(fit_case.template_path);
+  if (loader_->isLoading()) {
+    // The case opened last wins: the one loading now is dropped when it is done.
+    next_case_ = std::make_unique<FitCase>(std::move(fit_case));
+    run_when_loaded_ = run_when_loaded;
+    return true;
+  }
+  loader_->start(std::move(fit_case));
+  run_when_loaded_ = run_when_loaded;
+  const QString text = QString("Loading the template %1...").arg(QFileInfo(name).fileName());
+  panel_->showLoading(text);
+  window_->statusBar()->showMessage(text);
+  updateActions();
   return true;
+}
+
+bool FittingUi::startNextCase() {
+  if (!next_case_) return false;
+  FitCase next = std::move(*next_case_);
+  next_case_.reset();
+  loader_->takeJob();
+  startLoading(std::move(next), run_when_loaded_);
+  return true;
+}
+
+void FittingUi::finishLoading(const QString& notes) {
+  if (startNextCase()) return;
+  panel_->showLoading({});
+  const bool run = run_when_loaded_;
+  run_when_loaded_ = false;
+  const QString path = QString::fromStdString(loader_->fitCase().path);
+  if (!setJob(loader_->takeJob())) {
+    updateActions();
+    return;
+  }
+  window_->statusBar()->showMessage(notes.isEmpty() ? QString("Opened the fit case %1").arg(path)
+                                                    : notes);
+  if (run) startRun();
 }
 
 bool FittingUi::setJob(FitJob job) {
@@ -220,17 +269,14 @@ void FittingUi::setMarkedCaseReady(bool ready) {
   updateActions();
 }
 
-bool FittingUi::useCase(FitCase fit_case) {
-  const auto same_file = [](const std::string& a, const std::string& b) {
-    return QFileInfo(QString::fromStdString(a)).canonicalFilePath() ==
-           QFileInfo(QString::fromStdString(b)).canonicalFilePath();
+bool FittingUi::sameTemplate(const FitCase& fit_case) const {
+  const auto canonical = [](const std::string& path) {
+    return QFileInfo(QString::fromStdString(path)).canonicalFilePath();
   };
-  if (!job_ || !same_file(job_->fit_case.template_path, fit_case.template_path)) {
-    std::ostringstream notes;
-    window_->statusBar()->showMessage(
-        QString("Loading the template %1...").arg(QString::fromStdString(fit_case.template_path)));
-    return setJob(load_fit_job(std::move(fit_case), notes));
-  }
+  return job_ && canonical(job_->fit_case.template_path) == canonical(fit_case.template_path);
+}
+
+void FittingUi::useMarkers(FitCase fit_case) {
   // The same template: only the markers change; the form keeps the settings the user set.
   FitCase marked = job_->fit_case;
   marked.markers = std::move(fit_case.markers);
@@ -239,15 +285,15 @@ bool FittingUi::useCase(FitCase fit_case) {
   job_->fit_case = std::move(marked);
   job_fitted_ = false;
   showJobSummary();
-  return true;
 }
 
 bool FittingUi::runFit() {
-  if (runner_->isRunning()) return false;
+  if (runner_->isRunning() || loader_->isLoading()) return false;
   if (case_source_) {
     try {
       std::optional<FitCase> marked = case_source_();
-      if (marked && !useCase(std::move(*marked))) return false;
+      if (marked && !sameTemplate(*marked)) return startLoading(std::move(*marked), true);
+      if (marked) useMarkers(std::move(*marked));
     } catch (const std::exception& error) {
       reportError(QString("Could not fit the markers.\n%1").arg(error.what()));
       return false;
@@ -257,6 +303,10 @@ bool FittingUi::runFit() {
     reportError("Nothing to fit: place markers on a template or open a fit case first.");
     return false;
   }
+  return startRun();
+}
+
+bool FittingUi::startRun() {
   review_->showShape(job_->input->tet_mesh.vertices);
   plots_->startFit(job_->input->tet_mesh);
   if (!runner_->start(job_->input, panel_->settingsForm()->settings())) return false;

@@ -24,6 +24,7 @@ class FitPlots;
 class FitReview;
 class FitRunner;
 class OverlayControls;
+class TemplateLoader;
 class ViewerScene;
 
 class FittingUi : public QObject {
@@ -35,6 +36,8 @@ class FittingUi : public QObject {
   ~FittingUi() override;
 
   // Each returns false after telling the user why (a message naming the file).
+  // Reads the case, then loads its template in the background (isLoading(); Run waits for it):
+  // job() is the new case once loaded.
   bool openFitCase(const QString& path);
   // Shows the job's template and settings, ready to run; false while a fit runs.
   bool setJob(FitJob job);
@@ -45,6 +48,8 @@ class FittingUi : public QObject {
   void setCaseSource(CaseSource source);
   // Whether the source has markers to fit now: Run is enabled for them without a job.
   void setMarkedCaseReady(bool ready);
+  // Fits the case source's markers, or the job; a template not loaded yet is loaded first (in
+  // the background) and the fit starts once it is there. False when nothing will run.
   bool runFit();
   void cancelFit();
   // The last fit's result: a surface or tets by the extension, or report.json.
@@ -55,6 +60,8 @@ class FittingUi : public QObject {
 
   const FitJob* job() const { return job_ ? job_.get() : nullptr; }
   FitRunner* runner() const { return runner_; }
+  TemplateLoader* loader() const { return loader_; }
+  bool isLoading() const;
   FitReview* review() const { return review_; }
   FitPanel* panel() const { return panel_; }
   OverlayControls* overlays() const { return overlays_; }
@@ -65,7 +72,12 @@ class FittingUi : public QObject {
   void createMenus(QMenu* file_menu);
   void createDocks();
   void connectRunner();
-  bool useCase(FitCase fit_case);
+  bool sameTemplate(const FitCase& fit_case) const;
+  void useMarkers(FitCase fit_case);
+  bool startLoading(FitCase fit_case, bool run_when_loaded);
+  void finishLoading(const QString& notes);
+  bool startNextCase();  // false: none waiting
+  bool startRun();
   void showJobSummary();
   void chooseExport(const QString& title, const QString& filter,
                     bool (FittingUi::*save)(const QString&));
@@ -75,6 +87,7 @@ class FittingUi : public QObject {
   QMainWindow* window_;
   ViewerScene* scene_;
   FitRunner* runner_;
+  TemplateLoader* loader_;
   FitReview* review_;
   FitPanel* panel_ = nullptr;
   OverlayControls* overlays_ = nullptr;
@@ -90,6 +103,8 @@ class FittingUi : public QObject {
   std::unique_ptr<FitJob> job_;
   std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
   bool job_fitted_ = false;               // the runner's result is a fit of the current job
+  bool run_when_loaded_ = false;          // Run asked for the template being loaded
+  std::unique_ptr<FitCase> next_case_;    // opened while another template was loading
   int iterations_done_ = 0;
   QString last_error_;
 };
