@@ -247,6 +247,39 @@ class GuiMarkingTest : public QObject {
     shot("after_rotations");
   }
 
+  // The slice planes in the 3D view hide what is behind them: a click there is on the scan,
+  // not on the template behind it.
+  void a_3d_click_on_a_slice_plane_does_not_reach_the_template_behind_it() {
+    tools()->setTool(MarkingTool::Landmark);
+    VolumeView3D* view = window_->views()->view3D();
+    Eigen::Vector3d near_point, far_point;
+    view->rayAtPosition(QPoint(view->renderArea()->width() / 2, view->renderArea()->height() / 2),
+                        &near_point, &far_point);
+    const Eigen::Vector3d toward_camera = (near_point - far_point).normalized();
+    const Eigen::Vector3d front = extremeVertex(toward_camera);
+    // The slice plane facing the camera most squarely, moved 3 mm past the whole template on
+    // the camera's side: every line of sight to the template crosses it.
+    Eigen::Index axis = 0;
+    toward_camera.cwiseAbs().maxCoeff(&axis);
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    direction[axis] = toward_camera[axis] > 0 ? 1.0 : -1.0;
+    const Eigen::Vector3d centre = scene()->cursor();
+    Eigen::Vector3d in_front = centre;
+    in_front[axis] = extremeVertex(direction)[axis] + 3.0 * direction[axis];
+    scene()->setCursor(in_front);
+    QTest::qWait(100);
+    shot("slice_plane_in_front");
+    const int organ = tools()->activeOrgan();
+    left_click(view->renderArea(), view->positionOfLps(front));
+    QVERIFY(document()->markers(organ, MarkerKind::landmark).empty());
+
+    scene()->setCursor(centre);
+    QTest::qWait(100);
+    left_click(view->renderArea(), view->positionOfLps(front));
+    QCOMPARE(document()->markers(organ, MarkerKind::landmark).size(), std::size_t(1));
+    EXPECT_NEAR_MM(document()->markers(organ, MarkerKind::landmark)[0].template_point, front, 2.0);
+  }
+
   void attachments_are_painted_on_a_bone_in_3d() {
     const int organ = tools()->activeOrgan();
     const QString folder = fresh_dir("bone");

@@ -3,17 +3,21 @@
 #include "app/gui/marking/marker_display.h"
 #include "app/gui/marking/tool_cursors.h"
 #include "viewers/four_up_view.h"
+#include "viewers/slice_geometry.h"
 #include "viewers/slice_view.h"
 #include "viewers/surface_picker.h"
 #include "viewers/viewer_scene.h"
 #include "viewers/volume_view_3d.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -22,6 +26,33 @@
 
 namespace pf {
 namespace {
+
+// Where the segment near -> far (a line of sight in the 3D view) first meets one of the three
+// slice planes the view shows through the cursor, textured with the scan: they hide what lies
+// behind them. Its parameter (0 at near, 1 at far), or 2 when it meets none.
+double slice_plane_hit(const ViewerScene& scene, const Eigen::Vector3d& near_point,
+                       const Eigen::Vector3d& far_point) {
+  const Volume* volume = scene.volume();
+  if (!volume) return 2.0;
+  double first = 2.0;
+  for (SliceOrientation orientation : all_slice_orientations) {
+    const SliceGrid grid = slice_grid(*volume, orientation, scene.cursor());
+    const Eigen::Matrix4d lps_to_plane = grid.plane_to_lps.inverse();
+    const Eigen::Vector3d a = (lps_to_plane * near_point.homogeneous()).head<3>();
+    const Eigen::Vector3d b = (lps_to_plane * far_point.homogeneous()).head<3>();
+    if (a.z() == b.z()) continue;  // along the plane
+    const double t = a.z() / (a.z() - b.z());
+    if (t < 0.0 || t > 1.0) continue;
+    // The image's pixel centres span the plane's extent.
+    const Eigen::Vector3d p = a + t * (b - a);
+    const Eigen::Vector2d end =
+        grid.uv_origin + grid.spacing * Eigen::Vector2d(grid.columns - 1, grid.rows - 1);
+    if (p.x() >= grid.uv_origin.x() && p.x() <= end.x() && p.y() >= grid.uv_origin.y() &&
+        p.y() <= end.y())
+      first = std::min(first, t);
+  }
+  return first;
+}
 
 MarkerKind kind_of(MarkingTool tool) {
   switch (tool) {
@@ -89,7 +120,7 @@ struct MarkingTools::Impl {
   int organMesh() const { return organ < 0 ? -1 : meshIndex(document->organName(organ)); }
 
   // The first surface along the line of sight through `position` in the 3D view, among the
-  // active organ's template and the bones.
+  // active organ's template and the bones; none where a slice plane is in front of it.
   std::optional<SurfaceHit> hit3D(const QPoint& position) {
     Eigen::Vector3d near_point, far_point;
     views->view3D()->rayAtPosition(position, &near_point, &far_point);
@@ -103,6 +134,7 @@ struct MarkingTools::Impl {
         best = SurfaceHit{m, hit->point};
       }
     }
+    if (best && slice_plane_hit(*scene, near_point, far_point) < best_t) return std::nullopt;
     return best;
   }
 
