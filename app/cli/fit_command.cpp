@@ -8,6 +8,7 @@
 #include "app/cli/fit_run.h"
 #include "app/cli/sigint_cancel.h"
 #include "app/fit_job/fit_outputs.h"
+#include "app/fit_job/high_resolution_surface.h"
 #include "app/fit_job/marker_embedding.h"
 #include "app/fit_job/plastic_strain_input.h"
 #include "app/fit_job/project_fit_case.h"
@@ -34,10 +35,6 @@
 namespace pf::cli {
 
 namespace {
-
-// A high-resolution surface this far outside the template (relative to its size) is not the
-// template's: another coordinate system or another organ.
-constexpr double kHighResolutionOutsideLimit = 0.05;
 
 struct FitArgs {
   std::string case_path;
@@ -99,27 +96,6 @@ class IterationLog {
   std::ofstream file_;
   bool warned_ = false;
 };
-
-EmbeddedSurface embed_high_resolution_surface(const std::string& path, const Mesh& tet_mesh) {
-  const Mesh surface = read_mesh(path);
-  EmbeddedSurface embedded;
-  try {
-    embedded = embed_surface(surface, tet_mesh);
-  } catch (const std::invalid_argument& e) {
-    throw FileError(path, e.what());
-  }
-  const double size = bounding_box_diagonal(tet_mesh.vertices);
-  if (embedded.max_snap_distance > kHighResolutionOutsideLimit * size) {
-    throw FileError(path, "vertices up to " + std::to_string(embedded.max_snap_distance) +
-                              " mm outside the template: not a surface of this template "
-                              "(another coordinate system?)");
-  }
-  if (embedded.max_snap_distance > kMarkerOutsideTolerance * size) {
-    std::cerr << path << ": note: vertices up to " << embedded.max_snap_distance
-              << " mm outside the template were snapped to its surface\n";
-  }
-  return embedded;
-}
 
 // Writes `text` to stderr at once, each line starting with `prefix`.
 void print_prefixed(const std::string& prefix, const std::string& text) {
@@ -204,7 +180,8 @@ FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_di
   }
   std::optional<EmbeddedSurface> high_resolution;
   if (!fit_case.high_resolution_surface.empty()) {
-    high_resolution = embed_high_resolution_surface(fit_case.high_resolution_surface, tet_mesh);
+    high_resolution =
+        embed_high_resolution_surface(fit_case.high_resolution_surface, tet_mesh, std::cerr);
   }
   const FitInput input = fit_input(fit_case, std::move(tet_mesh), std::move(initial_s));
   std::ostringstream started;

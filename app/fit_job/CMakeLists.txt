@@ -4,6 +4,7 @@
 add_library(pf_fit_job STATIC
   fit_input_loading.cpp
   fit_outputs.cpp
+  high_resolution_surface.cpp
   marker_embedding.cpp
   output_folder.cpp
   plastic_strain_input.cpp

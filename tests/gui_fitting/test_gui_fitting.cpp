@@ -19,6 +19,7 @@
 #include "viewers/viewer_scene.h"
 #include "viewers/volume_view_3d.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -379,6 +380,49 @@ class GuiFittingTest : public QObject {
     QVERIFY(openCase(fine_case_));
     QVERIFY(!fitting()->exportResult(output_dir + "/export/not_fitted.obj"));
     QVERIFY(!QFile::exists(output_dir + "/export/not_fitted.obj"));
+  }
+
+  // A case naming a high-resolution surface (paper Fig. 12): the fit carries it along, and it
+  // exports with its own triangles and UVs, where the fitted tets put its vertices.
+  void carries_the_high_resolution_surface_and_exports_it() {
+    const std::string folder = coarse_case_.toStdString();
+    Mesh skin = test::box_surface(0.9 * kSize, Eigen::Vector3i(6, 3, 3));
+    skin.vertices.rowwise() += (0.05 * kSize).transpose();
+    skin.uvs = skin.vertices.leftCols(2) / 20.0;
+    skin.uv_triangles = skin.triangles;
+    write_mesh(folder + "/skin.obj", skin);
+    std::ofstream(folder + "/with_skin.json")
+        << R"({"template": "template.obj", "icp": "icp.csv", "attachments": "attachments.csv",)"
+        << R"( "settings": {"eta_stop": 0, "max_iterations_per_stage": 10},)"
+        << R"( "high_resolution_surface": "skin.obj"})";
+    QVERIFY(openCase(coarse_case_ + "/with_skin.json"));
+    QVERIFY(fitting()->job()->high_resolution);
+    QSignalSpy finished(fitting()->runner(), &FitRunner::finished);
+    QVERIFY(fitting()->runFit());
+    QVERIFY(finished.wait(120000));
+    auto* action = window_->findChild<QAction*>("export_high_resolution");
+    QVERIFY(action && action->isEnabled());
+    const QString path = output_dir + "/export/skin_result.obj";
+    QVERIFY(fitting()->exportHighResolution(path));
+
+    const Mesh carried = read_mesh(path.toStdString());
+    QCOMPARE(carried.vertices.rows(), skin.vertices.rows());
+    QVERIFY(carried.triangles == skin.triangles);
+    QVERIFY(carried.has_uvs());
+    QVERIFY((carried.uvs - skin.uvs).cwiseAbs().maxCoeff() <= 1e-6);
+    const Vertices shape = shape_of(fitting()->runner()->result());
+    const Mesh expected = deformed_surface(*fitting()->job()->high_resolution,
+                                           fitting()->runner()->input()->tet_mesh.tets, shape);
+    const double off = (carried.vertices - expected.vertices).cwiseAbs().maxCoeff();
+    QVERIFY2(off <= 1e-5, qPrintable(QString("%1 mm off").arg(off)));
+    // The fit moved it: stretched 1.25x along x like the box.
+    const double length = carried.vertices.col(0).maxCoeff() - carried.vertices.col(0).minCoeff();
+    QVERIFY2(length > 1.15 * 0.9 * kSize.x(), qPrintable(QString("%1 mm long").arg(length)));
+    // A case without one has nothing to export.
+    QVERIFY(openCase(coarse_case_));
+    QVERIFY(!fitting()->exportHighResolution(output_dir + "/export/none.obj"));
+    QVERIFY2(fitting()->lastError().contains("high_resolution_surface"),
+             qPrintable(fitting()->lastError()));
   }
 
   void the_apps_fit_equals_the_clis() {

@@ -44,6 +44,18 @@ void export_fit_result(const std::string& path, const FitInput& input, const Fit
   write_mesh(path, surface ? template_surface(input.tet_mesh, tets.vertices) : tets);
 }
 
+void export_high_resolution_result(const std::string& path, const FitInput& input,
+                                   const FitResult& result, const EmbeddedSurface& surface) {
+  const std::string ext = lower_extension(path);
+  if (!contains(result_surface_extensions(), ext)) {
+    throw FileError(path, "cannot export a surface as '" + ext +
+                              "': use .obj (keeps the UVs), "
+                              ".stl, .ply or .vtp");
+  }
+  const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
+  write_mesh(path, deformed_surface(surface, input.tet_mesh.tets, shape));
+}
+
 void export_fit_label_map(const std::string& path, const FitInput& input, const FitResult& result,
                           const Volume& grid) {
   const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);

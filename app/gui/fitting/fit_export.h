@@ -3,6 +3,7 @@
 // surface (.stl .obj .ply .vtp: the template surface's vertices and faces, moved), the tets
 // (.vtu with the cell arrays s, principal_stretches and stretch_ratio; .veg; .node/.ele) and
 // report.json.
+#include "core/embedded_surface.h"
 #include "core/plastic_fit.h"
 #include "core/volume.h"
 #include "io/fit_case/fit_case.h"
@@ -19,6 +20,11 @@ std::vector<std::string> result_tet_extensions();
 // By the extension: a surface or a tet mesh. Throws pf::FileError naming `path` for another
 // extension or a failed write.
 void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result);
+
+// The case's high-resolution surface where the fit carried it (its triangles and, in OBJ, its
+// UVs as given), as a surface by the extension. Throws pf::FileError naming `path`.
+void export_high_resolution_result(const std::string& path, const FitInput& input,
+                                   const FitResult& result, const EmbeddedSurface& surface);
 
 // The result surface voxelized on `grid`'s grid (1 inside, 0 outside) as NIfTI (.nii, .nii.gz),
 // to overlay on the scan in any viewer. Throws pf::FileError naming `path`.

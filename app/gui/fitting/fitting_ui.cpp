@@ -113,6 +113,13 @@ void FittingUi::createMenus(QMenu* file_menu) {
                  &FittingUi::exportLabelMap);
   });
   label_map_action_->setObjectName("export_label_map");
+  high_resolution_action_ =
+      export_menu_->addAction("&High-resolution surface (OBJ keeps its UVs)...", this, [this] {
+        chooseExport("Export the high-resolution surface the fit carried",
+                     dialog_filter("Surfaces", result_surface_extensions()),
+                     &FittingUi::exportHighResolution);
+      });
+  high_resolution_action_->setObjectName("export_high_resolution");
   export_menu_->addAction("&Report (report.json)...", this, [this] {
     chooseExport("Export the fit report", "JSON (*.json)", &FittingUi::exportReport);
   });
@@ -171,6 +178,7 @@ void FittingUi::updateActions() {
   cancel_action_->setEnabled(running);
   export_menu_->setEnabled(job_fitted_ && !running);
   label_map_action_->setEnabled(job_fitted_ && !running && scene_->volume());
+  high_resolution_action_->setEnabled(job_fitted_ && !running && fitted_high_resolution_);
   panel_->runButton()->setEnabled(can_run);
 }
 
@@ -312,6 +320,7 @@ bool FittingUi::startRun() {
   if (!runner_->start(job_->input, panel_->settingsForm()->settings())) return false;
   fitted_case_ = std::make_unique<FitCase>(job_->fit_case);
   fitted_case_->settings = runner_->settings();
+  fitted_high_resolution_ = job_->high_resolution;
   return true;
 }
 
@@ -333,6 +342,25 @@ bool FittingUi::exportResult(const QString& path) {
     return false;
   }
   window_->statusBar()->showMessage(QString("Exported the result to %1 (LPS mm)").arg(path));
+  return true;
+}
+
+bool FittingUi::exportHighResolution(const QString& path) {
+  if (!job_fitted_ || runner_->isRunning() || !fitted_high_resolution_) {
+    reportError(
+        "No high-resolution surface to export: fit a case that names one "
+        "(\"high_resolution_surface\").");
+    return false;
+  }
+  try {
+    export_high_resolution_result(path.toStdString(), *runner_->input(), runner_->result(),
+                                  *fitted_high_resolution_);
+  } catch (const std::exception& error) {
+    reportError(QString("Could not export the high-resolution surface.\n%1").arg(error.what()));
+    return false;
+  }
+  window_->statusBar()->showMessage(
+      QString("Exported the carried high-resolution surface to %1 (LPS mm)").arg(path));
   return true;
 }
 

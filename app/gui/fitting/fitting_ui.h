@@ -55,6 +55,8 @@ class FittingUi : public QObject {
   // The last fit's result: a surface or tets by the extension, or report.json.
   bool exportResult(const QString& path);
   bool exportReport(const QString& path);
+  // The case's high-resolution surface carried by the last fit (OBJ keeps its UVs).
+  bool exportHighResolution(const QString& path);
   // The result surface voxelized on the open scan's grid, as NIfTI (.nii, .nii.gz).
   bool exportLabelMap(const QString& path);
 
@@ -98,13 +100,15 @@ class FittingUi : public QObject {
   QAction* cancel_action_ = nullptr;
   QMenu* export_menu_ = nullptr;
   QAction* label_map_action_ = nullptr;
+  QAction* high_resolution_action_ = nullptr;
   CaseSource case_source_;
   bool marked_case_ready_ = false;
   std::unique_ptr<FitJob> job_;
   std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
-  bool job_fitted_ = false;               // the runner's result is a fit of the current job
-  bool run_when_loaded_ = false;          // Run asked for the template being loaded
-  std::unique_ptr<FitCase> next_case_;    // opened while another template was loading
+  std::shared_ptr<const EmbeddedSurface> fitted_high_resolution_;  // that case's; null: none
+  bool job_fitted_ = false;             // the runner's result is a fit of the current job
+  bool run_when_loaded_ = false;        // Run asked for the template being loaded
+  std::unique_ptr<FitCase> next_case_;  // opened while another template was loading
   int iterations_done_ = 0;
   QString last_error_;
 };
