@@ -415,11 +415,17 @@ class GuiFittingTest : public QObject {
                                            fitting()->runner()->input()->tet_mesh.tets, shape);
     const double off = (carried.vertices - expected.vertices).cwiseAbs().maxCoeff();
     QVERIFY2(off <= 1e-5, qPrintable(QString("%1 mm off").arg(off)));
+    // Shown over the scan with the result.
+    const int shown = fitting()->review()->carriedIndex();
+    QVERIFY(shown >= 0);
+    QCOMPARE(window_->scene()->meshName(shown), QString("skin.obj (high-resolution result)"));
+    save(window_->grab().toImage(), "8_high_resolution_carried");
     // The fit moved it: stretched 1.25x along x like the box.
     const double length = carried.vertices.col(0).maxCoeff() - carried.vertices.col(0).minCoeff();
     QVERIFY2(length > 1.15 * 0.9 * kSize.x(), qPrintable(QString("%1 mm long").arg(length)));
     // A case without one has nothing to export.
     QVERIFY(openCase(coarse_case_));
+    QCOMPARE(fitting()->review()->carriedIndex(), -1);
     QVERIFY(!fitting()->exportHighResolution(output_dir + "/export/none.obj"));
     QVERIFY2(fitting()->lastError().contains("high_resolution_surface"),
              qPrintable(fitting()->lastError()));

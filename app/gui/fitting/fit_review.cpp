@@ -34,9 +34,11 @@ int FitReview::templateIndex() const { return indexOf(template_surface_); }
 
 int FitReview::resultIndex() const { return indexOf(result_surface_); }
 
+int FitReview::carriedIndex() const { return indexOf(carried_surface_); }
+
 void FitReview::showTemplate(const Mesh& tet_mesh, const QString& name) {
-  // The result first: removing the template would move it down one index.
-  for (const vtkPolyData* surface : {result_surface_, template_surface_}) {
+  // The last added first: removing a mesh moves those after it down one index.
+  for (const vtkPolyData* surface : {carried_surface_, result_surface_, template_surface_}) {
     const int index = indexOf(surface);
     if (index >= 0) scene_->removeMesh(index);
   }
@@ -67,6 +69,14 @@ void FitReview::showResult(const FitResult& result) {
   const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
   showShape(shape);
   updateColoring();
+}
+
+void FitReview::showCarriedSurface(const Mesh& surface, const QString& name) {
+  if (const int index = carriedIndex(); index >= 0) scene_->removeMesh(index);
+  const int index = scene_->addMesh(surface, name + " (high-resolution result)", MeshRole::review);
+  carried_surface_ = scene_->meshSurface(index);
+  scene_->setMeshColor(index, result_color_);
+  scene_->setMeshVisible(index, result_visible_);
 }
 
 void FitReview::setColoring(ResultColoring coloring) {

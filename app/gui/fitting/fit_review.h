@@ -36,6 +36,9 @@ class FitReview : public QObject {
   void showShape(const Vertices& shape);
   // The fit's outcome: its shape and plastic strains (for the stretch colourings).
   void showResult(const FitResult& result);
+  // The case's high-resolution surface where the fit carried it, shown in the result's colour
+  // (replacing the previous one; showTemplate removes it).
+  void showCarriedSurface(const Mesh& surface, const QString& name);
 
   void setColoring(ResultColoring coloring);
   ResultColoring coloring() const { return coloring_; }
@@ -49,6 +52,7 @@ class FitReview : public QObject {
   // Scene indices of the two meshes, -1 when not shown (removed, or no fit yet).
   int templateIndex() const;
   int resultIndex() const;
+  int carriedIndex() const;  // the carried high-resolution surface
   const Vertices& shape() const { return shape_; }
 
  private:
@@ -58,6 +62,7 @@ class FitReview : public QObject {
   ViewerScene* scene_;
   const vtkPolyData* template_surface_ = nullptr;
   const vtkPolyData* result_surface_ = nullptr;
+  const vtkPolyData* carried_surface_ = nullptr;
   Mesh tet_mesh_;
   Vertices shape_;
   Eigen::VectorXd s_;  // the last result's plastic strains; empty: none yet

@@ -156,6 +156,12 @@ void FittingUi::connectRunner() {
     const FitResult& result = runner_->result();
     job_fitted_ = true;
     review_->showResult(result);
+    if (fitted_high_resolution_) {
+      const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
+      review_->showCarriedSurface(
+          deformed_surface(*fitted_high_resolution_, runner_->input()->tet_mesh.tets, shape),
+          QFileInfo(QString::fromStdString(fitted_case_->high_resolution_surface)).fileName());
+    }
     panel_->setRunning(false);
     panel_->showOutcome(result, runner_->seconds());
     plots_->showResult(runner_->input()->tet_mesh, result);
