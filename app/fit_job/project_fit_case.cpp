@@ -24,6 +24,7 @@ FitCase organ_fit_case(const std::string& project_path, const Organ& organ) {
   fit_case.template_path = organ.template_path;
   fit_case.markers = organ.markers;
   fit_case.settings = organ.settings;
+  fit_case.high_resolution_surface = organ.high_resolution_surface;
   return fit_case;
 }
 

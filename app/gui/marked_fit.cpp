@@ -67,7 +67,10 @@ std::optional<FitCase> MainWindow::markedFitCase() {
   fit_case.template_path = fit_case.path;
   fit_case.markers = markers;
   for (const Organ& project_organ : session_->currentProject().organs)
-    if (project_organ.name == name.toStdString()) fit_case.settings = project_organ.settings;
+    if (project_organ.name == name.toStdString()) {
+      fit_case.settings = project_organ.settings;
+      fit_case.high_resolution_surface = project_organ.high_resolution_surface;
+    }
   fitted_organ_ = name.toStdString();
   fitted_markers_ = std::move(markers);
   return fit_case;

@@ -98,6 +98,7 @@ Project read_project(const std::string& path, std::vector<std::string>& warnings
   for (const Organ& organ : project.organs) {
     const std::string of = " of organ '" + organ.name + "'";
     need(organ.template_path, "the template" + of);
+    need(organ.high_resolution_surface, "the high-resolution surface" + of);
     need(organ.marker_files.landmarks, "the landmarks" + of);
     need(organ.marker_files.icp, "the ICP markers" + of);
     need(organ.marker_files.attachments, "the attachments" + of);

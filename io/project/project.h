@@ -14,6 +14,7 @@
 //         "attachment_bone_vertices": [                                    // optional
 //           { "bone": "humerus", "vertices": [812, 813, 840] } ],
 //         "unfinished_landmark": { "label": "L4", "template": [1, 2, 3] }, // optional
+//         "high_resolution_surface": "templates/biceps_skin.obj",          // optional
 //         "settings": { "alpha": 1000, ... },                              // optional
 //         "result": { "surface": "results/biceps/result.obj",              // optional
 //                     "tet_mesh": "results/biceps/result.vtu",
@@ -76,6 +77,7 @@ struct OrganResult {
 struct Organ {
   std::string name;  // unique in the project
   std::string template_path;
+  std::string high_resolution_surface;  // optional: a surface the fit carries along, UVs kept
   OrganMarkerFiles marker_files;
   MarkerSet markers;  // read from and written to marker_files
   // One per attachment, in the order of markers.attachments; empty when none is known. In the

@@ -140,12 +140,14 @@ std::array<std::uint8_t, 3> parse_color(const std::string& text, const std::stri
 
 Organ read_organ(const json& value, const std::string& where, const fs::path& dir,
                  const std::string& file) {
-  const Fields fields(value, where, file,
-                      {"name", "template", "markers", "attachment_bone_vertices",
-                       "unfinished_landmark", "settings", "result", "color"});
+  const Fields fields(
+      value, where, file,
+      {"name", "template", "high_resolution_surface", "markers", "attachment_bone_vertices",
+       "unfinished_landmark", "settings", "result", "color"});
   Organ organ;
   organ.name = fields.text("name", true);
   organ.template_path = fields.path("template", true, dir);
+  organ.high_resolution_surface = fields.path("high_resolution_surface", false, dir);
   if (const json* markers = fields.optional("markers")) {
     const Fields files(*markers, fields.place("markers"), file,
                        {"landmarks", "icp", "attachments"});
@@ -248,6 +250,7 @@ json project_json(const Project& project, const fs::path& dir) {
   for (const Organ& organ : project.organs) {
     json item = {{"name", organ.name}};
     put_path(item, "template", organ.template_path, dir);
+    put_path(item, "high_resolution_surface", organ.high_resolution_surface, dir);
     json markers = json::object();
     put_path(markers, "landmarks", organ.marker_files.landmarks, dir);
     put_path(markers, "icp", organ.marker_files.icp, dir);

@@ -136,6 +136,8 @@ TEST(BatchCommand, FitsOneOrganOfAProjectIntoItsResultsFolder) {
   const fs::path dir = fresh_folder("project_fit");
   Project project;
   project.organs = {box_organ("long box", kLong, dir), box_organ("short box", kShort, dir)};
+  // The organ's own surface as its high-resolution surface: carried exactly like the result.
+  project.organs[1].high_resolution_surface = project.organs[1].template_path;
   const std::string file = (dir / "arm.plasticfit").string();
   save_project(file, project);
 
@@ -143,6 +145,9 @@ TEST(BatchCommand, FitsOneOrganOfAProjectIntoItsResultsFolder) {
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   const Mesh result = read_mesh((dir / "results" / "short_box" / "result.obj").string());
   EXPECT_LT(kShort.mean_error(result, read_mesh(project.organs[1].template_path)), 0.5);
+  const Mesh carried = read_mesh((dir / "results" / "short_box" / "result_highres.obj").string());
+  ASSERT_EQ(carried.vertices.rows(), result.vertices.rows());
+  EXPECT_LT((carried.vertices - result.vertices).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_FALSE(fs::exists(dir / "results" / "long_box"));
 
   const CliRun unknown = run_cli({"fit", file, "--organ", "deltoid"});

@@ -14,6 +14,7 @@ Project project_in(const fs::path& dir) {
   Organ biceps;
   biceps.name = "biceps";
   biceps.template_path = write_text(dir / "templates" / "biceps.obj", "template");
+  biceps.high_resolution_surface = write_text(dir / "templates" / "biceps_skin.obj", "skin");
   biceps.markers.landmarks = {{"tip", {1.5, 2.25, -3}, {11.5, 12.25, -13}, false},
                               {"base", {0.1, 0.2, 0.3}, {10.1, 10.2, 10.3}, true}};
   biceps.markers.icp = {{"p1", {4, 5, 6}, false}, {"p2", {-4.125, 5e-3, 6e6}, true}};
@@ -63,6 +64,7 @@ void expect_same_project(const Project& a, const Project& b) {
     const Organ& y = b.organs[o];
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.template_path, y.template_path);
+    EXPECT_EQ(x.high_resolution_surface, y.high_resolution_surface);
     expect_same_pairs(x.markers.landmarks, y.markers.landmarks);
     expect_same_pairs(x.markers.attachments, y.markers.attachments);
     ASSERT_EQ(x.attachment_bone_vertices.size(), y.attachment_bone_vertices.size());

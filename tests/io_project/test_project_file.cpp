@@ -42,6 +42,8 @@ TEST(ProjectFile, ReReadsIdenticallyAndRewritesTheSameText) {
   const std::string text = read_text(file);
   EXPECT_NE(text.find("\"version\": 1"), std::string::npos);
   EXPECT_NE(text.find("\"templates/biceps.obj\""), std::string::npos);  // relative
+  EXPECT_NE(text.find("\"high_resolution_surface\": \"templates/biceps_skin.obj\""),
+            std::string::npos);
   EXPECT_NE(text.find("\"#12abff\""), std::string::npos);
   // The landmark waiting for its scan point is no marker of the fit, but it is not lost.
   EXPECT_NE(text.find("\"unfinished_landmark\""), std::string::npos);
@@ -212,10 +214,12 @@ TEST(ProjectFile, MissingFilesAreListedInOneMessage) {
   const std::string file = (dir / "hand.plasticfit").string();
   save_project(file, project);
   fs::remove(dir / "templates" / "triceps.vtu");
+  fs::remove(dir / "templates" / "biceps_skin.obj");
   fs::remove(dir / "biceps.icp.mrk.json");
   fs::remove(dir / "bones" / "humerus_patient.obj");
   expect_file_error([&] { read_project(file); }, file,
                     {"missing", "templates/triceps.vtu (the template of organ 'triceps longus')",
+                     "biceps_skin.obj (the high-resolution surface of organ 'biceps')",
                      "biceps.icp.mrk.json (the ICP markers of organ 'biceps')",
                      "humerus_patient.obj (the patient mesh of bone 'humerus')"});
 }
