@@ -5,6 +5,7 @@
 add_library(pf_fit_job STATIC
   fit_input_loading.cpp
   fit_outputs.cpp
+  high_resolution_surface.cpp
   marker_embedding.cpp
   muscle_separation.cpp
   output_folder.cpp

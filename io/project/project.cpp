@@ -98,6 +98,7 @@ Project read_project(const std::string& path, std::vector<std::string>& warnings
   for (const Organ& organ : project.organs) {
     const std::string of = " of organ '" + organ.name + "'";
     need(organ.template_path, "the template" + of);
+    need(organ.high_resolution_surface, "the high-resolution surface" + of);
     need(organ.marker_files.landmarks, "the landmarks" + of);
     need(organ.marker_files.icp, "the ICP markers" + of);
     need(organ.marker_files.attachments, "the attachments" + of);
@@ -116,6 +117,16 @@ Project read_project(const std::string& path, std::vector<std::string>& warnings
     if (!files.icp.empty()) read_marker_kind(files.icp, "icp", organ.markers, warnings);
     if (!files.attachments.empty()) {
       read_marker_kind(files.attachments, "attachments", organ.markers, warnings);
+    }
+    const std::size_t vertices = organ.attachment_bone_vertices.size();
+    if (vertices > 0 && vertices != organ.markers.attachments.size()) {
+      warnings.push_back(path + ": warning: organ '" + organ.name + "' names bone vertices for " +
+                         std::to_string(vertices) + " attachments, but its attachments file " +
+                         files.attachments + " holds " +
+                         std::to_string(organ.markers.attachments.size()) +
+                         " (edited elsewhere?): its attachments are kept without their bone "
+                         "vertices, so a patient bone no longer moves them");
+      organ.attachment_bone_vertices.clear();
     }
     for (std::string* result :
          {&organ.result.surface, &organ.result.tet_mesh, &organ.result.report}) {

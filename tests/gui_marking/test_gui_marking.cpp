@@ -247,61 +247,58 @@ class GuiMarkingTest : public QObject {
     shot("after_rotations");
   }
 
-  void attachments_are_painted_on_a_bone_in_3d() {
-    const int organ = tools()->activeOrgan();
-    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
-    const QString folder = fresh_dir("bone");
-    // Above the axial plane and left of the sagittal one: in full view of the 3D camera.
-    const Mesh bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 25), 10.0);
-    Mesh patient = bone;
-    patient.vertices.col(2).array() += 5.0;
-    write_mesh((folder + "/femur.ply").toStdString(), bone);
-    write_mesh((folder + "/femur_patient.ply").toStdString(), patient);
-    QVERIFY(window_->marking()->openBoneMesh(folder + "/femur.ply"));
-    QCOMPARE(document()->organCount(), 1);  // a bone is no organ
-    QTest::qWait(100);
-
-    tools()->setTool(MarkingTool::Attachment);
+  // The slice planes in the 3D view hide what is behind them: a click there is on the scan,
+  // not on the template behind it.
+  void a_3d_click_on_a_slice_plane_does_not_reach_the_template_behind_it() {
+    tools()->setTool(MarkingTool::Landmark);
     VolumeView3D* view = window_->views()->view3D();
     Eigen::Vector3d near_point, far_point;
     view->rayAtPosition(QPoint(view->renderArea()->width() / 2, view->renderArea()->height() / 2),
                         &near_point, &far_point);
     const Eigen::Vector3d toward_camera = (near_point - far_point).normalized();
-    int front = 0;
-    for (int v = 1; v < bone.vertices.rows(); ++v)
-      if (bone.vertices.row(v).dot(toward_camera) > bone.vertices.row(front).dot(toward_camera))
-        front = v;
-    const QPoint at = view->positionOfLps(bone.vertices.row(front).transpose());
-    left_click(view->renderArea(), at);
-    shot("attachments_painted");
+    const Eigen::Vector3d front = extremeVertex(toward_camera);
+    // The slice plane facing the camera most squarely, moved 3 mm past the whole template on
+    // the camera's side: every line of sight to the template crosses it.
+    Eigen::Index axis = 0;
+    toward_camera.cwiseAbs().maxCoeff(&axis);
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    direction[axis] = toward_camera[axis] > 0 ? 1.0 : -1.0;
+    const Eigen::Vector3d centre = scene()->cursor();
+    Eigen::Vector3d in_front = centre;
+    in_front[axis] = extremeVertex(direction)[axis] + 3.0 * direction[axis];
+    scene()->setCursor(in_front);
+    QTest::qWait(100);
+    shot("slice_plane_in_front");
+    const int organ = tools()->activeOrgan();
+    left_click(view->renderArea(), view->positionOfLps(front));
+    QVERIFY(document()->markers(organ, MarkerKind::landmark).empty());
 
-    // Expected: the bone's vertices within the brush radius of the surface point clicked.
-    int bone_index = -1;
-    for (int m = 0; m < scene()->meshCount(); ++m)
-      if (scene()->meshName(m) == "femur.ply") bone_index = m;
-    QVERIFY(bone_index >= 0);
-    const SurfacePicker picker(scene()->meshSurface(bone_index));
-    view->rayAtPosition(at, &near_point, &far_point);
-    const auto hit = picker.firstHit(near_point, far_point);
-    QVERIFY(hit.has_value());
-    const std::vector<int> expected = picker.verticesWithin(hit->point, tools()->brushRadius());
-    QVERIFY(expected.size() >= 3);
+    scene()->setCursor(centre);
+    QTest::qWait(100);
+    left_click(view->renderArea(), view->positionOfLps(front));
+    QCOMPARE(document()->markers(organ, MarkerKind::landmark).size(), std::size_t(1));
+    EXPECT_NEAR_MM(document()->markers(organ, MarkerKind::landmark)[0].template_point, front, 2.0);
+  }
+
+  void attachments_are_painted_on_a_bone_in_3d() {
+    const int organ = tools()->activeOrgan();
+    const QString folder = fresh_dir("bone");
+    const PaintedBone painted = paintBone(folder);
+    const std::vector<int>& expected = painted.vertices;
     const auto& attachments = document()->markers(organ, MarkerKind::attachment);
     QCOMPARE(attachments.size(), expected.size());
     for (std::size_t k = 0; k < expected.size(); ++k) {
       QCOMPARE(attachments[k].bone, std::string("femur.ply"));
       QCOMPARE(attachments[k].bone_vertex, expected[k]);
-      const Eigen::Vector3d vertex = bone.vertices.row(expected[k]).transpose();
+      const Eigen::Vector3d vertex = painted.bone.vertices.row(expected[k]).transpose();
       EXPECT_NEAR_MM(attachments[k].template_point, vertex, 1e-4);
       EXPECT_NEAR_MM(attachments[k].position, vertex, 1e-4);
     }
     // Painting the same place again adds nothing; the patient's bone moves the targets.
-    left_click(view->renderArea(), at);
+    left_click(window_->views()->view3D()->renderArea(), painted.at);
     QCOMPARE(attachments.size(), expected.size());
     QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient.ply"));
-    for (std::size_t k = 0; k < expected.size(); ++k)
-      EXPECT_NEAR_MM(attachments[k].position,
-                     Eigen::Vector3d(patient.vertices.row(expected[k]).transpose()), 1e-4);
+    expectTargetsOn(painted.patient, expected);
     const QString case_dir = fresh_dir("attachment_case");
     QVERIFY(window_->marking()->exportCase(case_dir));
     const std::vector<MarkerPair> written =
@@ -315,6 +312,39 @@ class GuiMarkingTest : public QObject {
     EXPECT_NEAR_MM(attachments[0].position, attachments[0].template_point, 0.0);
     document()->undoStack()->undo();  // the stroke
     QVERIFY(attachments.empty());
+  }
+
+  // The .mrk.json files hold positions only: the project keeps each attachment's bone vertex,
+  // so "Load patient bone (same vertex order)" still moves the targets after a reopen or a
+  // restore.
+  void attachments_keep_their_bone_vertices_when_reopened_and_restored() {
+    const QString folder = fresh_dir("bone_reopened");
+    const PaintedBone painted = paintBone(folder);
+    const QString path = folder + "/arm.plasticfit";
+    QVERIFY(window_->session()->saveProject(path));
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    show(*window_);
+    QVERIFY(window_->session()->openProject(path));
+    shot("reopened");
+    expectBoneVertices(painted.vertices);
+    QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient.ply"));
+    expectTargetsOn(painted.patient, painted.vertices);
+
+    // Crashed after the patient bone moved the targets (a journaled edit, not saved).
+    const QString journal = window_->session()->journalPath();
+    QVERIFY(journal_has_unsaved_edits(journal.toStdString()));
+    window_ = std::make_unique<MainWindow>();
+    show(*window_);
+    QVERIFY(window_->session()->restoreJournal(journal));
+    shot("restored");
+    expectBoneVertices(painted.vertices);
+    expectTargetsOn(painted.patient, painted.vertices);
+    Mesh moved_again = painted.patient;
+    moved_again.vertices.col(0).array() -= 3.0;
+    write_mesh((folder + "/femur_patient_2.ply").toStdString(), moved_again);
+    QVERIFY(window_->marking()->loadPatientBone("femur.ply", folder + "/femur_patient_2.ply"));
+    expectTargetsOn(moved_again, painted.vertices);
   }
 
   void marker_list_selects_renames_locks_deletes_and_jumps() {
@@ -487,11 +517,13 @@ class GuiMarkingTest : public QObject {
                  "click sagittal " + lps(front), "tool landmark",
                  "click axial " + lps(left),                             // the template's contour
                  "click axial " + lps(left + Eigen::Vector3d(9, 7, 0)),  // the scan
+                 "click axial " + lps(front),  // a second pair's template point, no scan point
                  "save-markers " + folder + "/before_kill.mrk.json",
                  "screenshot " + output_dir + "/killed_while_marking_01_before_kill.png",
                  "touch " + folder + "/ready"});
     writeScript(folder + "/check.txt",
                 {"save-markers " + folder + "/restored.mrk.json",
+                 "save-project " + folder + "/restored.plasticfit",
                  "screenshot " + output_dir + "/killed_while_marking_02_restored.png", "quit"});
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.insert("XDG_CONFIG_HOME", folder + "/config");
@@ -520,6 +552,45 @@ class GuiMarkingTest : public QObject {
     QCOMPARE(before.icp.size(), std::size_t(300 + 3));  // the demo's and three clicked
     QCOMPARE(before.landmarks.size(), std::size_t(1));
     expectSameMarkers(restored, before);
+    // The half-placed pair is back, waiting for its scan point.
+    const Project project = read_project((folder + "/restored.plasticfit").toStdString());
+    QCOMPARE(project.organs.size(), std::size_t(1));
+    QVERIFY(project.organs[0].unfinished_landmark.has_value());
+    QCOMPARE(project.organs[0].unfinished_landmark->label, std::string("L2"));
+    EXPECT_NEAR_MM(project.organs[0].unfinished_landmark->position, front, 2.0);
+  }
+
+  // The template point is clicked, the scan point not yet: a crash, a restore, and the
+  // landmark tool goes on with the same pair.
+  void a_half_placed_landmark_is_restored() {
+    tools()->setTool(MarkingTool::Landmark);
+    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
+    SliceView* axial = slice(SliceOrientation::Axial);
+    scene()->setCursor(left);
+    left_click(axial->renderArea(), axial->positionOfLps(left));
+    const int organ = tools()->activeOrgan();
+    const MarkerRecord* pending = document()->marker(document()->pendingLandmark(organ));
+    QVERIFY(pending);
+    const Eigen::Vector3d template_point = pending->template_point;
+    const std::string label = pending->label;
+    const QString journal = window_->session()->journalPath();
+    QVERIFY(journal_has_unsaved_edits(journal.toStdString()));
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    show(*window_);
+    QVERIFY(window_->session()->restoreJournal(journal));
+    tools()->setTool(MarkingTool::Landmark);
+    pending = document()->marker(document()->pendingLandmark(tools()->activeOrgan()));
+    QVERIFY2(pending, "the half-placed landmark was not restored");
+    QCOMPARE(pending->label, label);
+    EXPECT_NEAR_MM(pending->template_point, template_point, 0.0);
+    shot("half_placed_restored");
+    const PlacedPair pair =
+        clickScanPoint(SliceOrientation::Axial, template_point, Eigen::Vector3d(6, 4, 0));
+    EXPECT_NEAR_MM(pair.template_point, template_point, 0.0);
+    const MarkerSet markers = document()->markerSet(tools()->activeOrgan());
+    QCOMPARE(markers.landmarks.size(), std::size_t(1));
+    QCOMPARE(document()->pendingLandmark(tools()->activeOrgan()), MarkerId(0));
   }
 
   void broken_marker_file_shows_a_message_naming_it() {
@@ -595,6 +666,77 @@ class GuiMarkingTest : public QObject {
     Eigen::Index best = 0;
     (template_.vertices * direction).maxCoeff(&best);
     return template_.vertices.row(best).transpose();
+  }
+
+  struct PaintedBone {
+    Mesh bone, patient;         // femur.ply and femur_patient.ply (5 mm up) in the folder
+    QPoint at;                  // where the brush clicked in the 3D view
+    std::vector<int> vertices;  // the bone vertices the brush reached, in order
+  };
+
+  // A bone opened beside the template and painted with one attachment brush click in 3D.
+  PaintedBone paintBone(const QString& folder) {
+    PaintedBone painted;
+    const Eigen::Vector3d left = extremeVertex(Eigen::Vector3d(1, 0, 0));
+    // Above the axial plane and left of the sagittal one: in full view of the 3D camera.
+    painted.bone = test::sphere_mesh(left + Eigen::Vector3d(14, -10, 25), 10.0);
+    painted.patient = painted.bone;
+    painted.patient.vertices.col(2).array() += 5.0;
+    write_mesh((folder + "/femur.ply").toStdString(), painted.bone);
+    write_mesh((folder + "/femur_patient.ply").toStdString(), painted.patient);
+    [&] {
+      QVERIFY(window_->marking()->openBoneMesh(folder + "/femur.ply"));
+      QCOMPARE(document()->organCount(), 1);  // a bone is no organ
+    }();
+    QTest::qWait(100);
+
+    tools()->setTool(MarkingTool::Attachment);
+    VolumeView3D* view = window_->views()->view3D();
+    Eigen::Vector3d near_point, far_point;
+    view->rayAtPosition(QPoint(view->renderArea()->width() / 2, view->renderArea()->height() / 2),
+                        &near_point, &far_point);
+    const Eigen::Vector3d toward_camera = (near_point - far_point).normalized();
+    const Mesh& bone = painted.bone;
+    int front = 0;
+    for (int v = 1; v < bone.vertices.rows(); ++v)
+      if (bone.vertices.row(v).dot(toward_camera) > bone.vertices.row(front).dot(toward_camera))
+        front = v;
+    painted.at = view->positionOfLps(bone.vertices.row(front).transpose());
+    left_click(view->renderArea(), painted.at);
+    shot("attachments_painted");
+
+    // Expected: the bone's vertices within the brush radius of the surface point clicked.
+    int bone_index = -1;
+    for (int m = 0; m < scene()->meshCount(); ++m)
+      if (scene()->meshName(m) == "femur.ply") bone_index = m;
+    [&] { QVERIFY(bone_index >= 0); }();
+    if (bone_index < 0) return painted;
+    const SurfacePicker picker(scene()->meshSurface(bone_index));
+    view->rayAtPosition(painted.at, &near_point, &far_point);
+    const auto hit = picker.firstHit(near_point, far_point);
+    [&] { QVERIFY(hit.has_value()); }();
+    if (!hit) return painted;
+    painted.vertices = picker.verticesWithin(hit->point, tools()->brushRadius());
+    [&] { QVERIFY(painted.vertices.size() >= 3); }();
+    return painted;
+  }
+
+  void expectBoneVertices(const std::vector<int>& vertices) {
+    const auto& attachments = document()->markers(tools()->activeOrgan(), MarkerKind::attachment);
+    QCOMPARE(attachments.size(), vertices.size());
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      QCOMPARE(attachments[k].bone, std::string("femur.ply"));
+      QCOMPARE(attachments[k].bone_vertex, vertices[k]);
+    }
+  }
+
+  // Every attachment's target is its bone vertex on `patient`.
+  void expectTargetsOn(const Mesh& patient, const std::vector<int>& vertices) {
+    const auto& attachments = document()->markers(tools()->activeOrgan(), MarkerKind::attachment);
+    QCOMPARE(attachments.size(), vertices.size());
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+      EXPECT_NEAR_MM(attachments[k].position,
+                     Eigen::Vector3d(patient.vertices.row(vertices[k]).transpose()), 1e-4);
   }
 
   struct PlacedPair {

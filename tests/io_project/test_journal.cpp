@@ -29,36 +29,72 @@ using test::expect_file_error;
 using test::fresh_folder;
 using test::read_text;
 
-// The edits of a marking session, applied to `project` as the app would and journalled.
-void mark(Project& project, ProjectJournal& journal) {
-  const std::vector<ProjectEdit> edits = {
-      InsertMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"placed", {1, 2, 3}, false}},
-      ReplaceMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"moved", {1.5, 2, 3.25}, false}},
-      RemoveMarker{"biceps", MarkerKind::landmark, 0},
-      InsertMarker{"triceps longus", MarkerKind::attachment, 0,
-                   MarkerPair{"bone", {0, 1, 2}, {0, 1, 2.5}, true}},
-      SetOrganSettings{"triceps longus", [] {
-                         FitSettings s;
-                         s.max_iterations_per_stage = 3;
-                         return s;
-                       }()}};
+// Each edit applied to `project` as the app does, and appended to `journal`.
+void apply_and_append(Project& project, ProjectJournal& journal,
+                      const std::vector<ProjectEdit>& edits) {
   for (const ProjectEdit& edit : edits) {
     apply_edit(project, edit);
     journal.append(edit);
   }
 }
 
-TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
-  const fs::path dir = fresh_folder("replay");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  ProjectJournal journal = ProjectJournal::start(journal_path_for(file), file);
+// The edits of a marking session, applied to `project` as the app would and journalled.
+void mark(Project& project, ProjectJournal& journal) {
+  const std::vector<ProjectEdit> edits = {
+      InsertMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"placed", {1, 2, 3}, false}, {}},
+      ReplaceMarker{"biceps", MarkerKind::icp, 1, MarkerPoint{"moved", {1.5, 2, 3.25}, false}, {}},
+      RemoveMarker{"biceps", MarkerKind::landmark, 0},
+      InsertMarker{"triceps longus", MarkerKind::attachment, 0,
+                   MarkerPair{"bone", {0, 1, 2}, {0, 1, 2.5}, true}, BoneVertex{"radius", 4}},
+      SetOrganSettings{"triceps longus", [] {
+                         FitSettings s;
+                         s.max_iterations_per_stage = 3;
+                         return s;
+                       }()}};
+  apply_and_append(project, journal, edits);
+}
+
+// The test project saved as hand.plasticfit in a folder of the test's own, its journal beside
+// it: where most journal tests start.
+class SavedProjectJournal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fresh_folder(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    file = (dir / "hand.plasticfit").string();
+    journal_path = journal_path_for(file);
+    project = test::project_in(dir);
+    save_project(file, project);
+  }
+
+  ProjectJournal startJournal(JournalIo io = JournalIo::system()) const {
+    return ProjectJournal::start(journal_path, file, std::move(io));
+  }
+
+  // A marking session (mark()) whose journal then ends as a killed app leaves it.
+  void markThenCrash() {
+    ProjectJournal journal = startJournal();
+    mark(project, journal);
+  }
+
+  // Marking goes on after a restore with `edit`: what the next restore gives.
+  RestoredProject resumeWith(const ProjectEdit& edit) {
+    ProjectJournal resumed = ProjectJournal::resume(journal_path);
+    apply_and_append(project, resumed, {edit});
+    return restore_from_journal(journal_path);
+  }
+
+  fs::path dir;
+  std::string file, journal_path;
+  Project project;  // as saved, then as edited
+};
+
+TEST_F(SavedProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
+  ProjectJournal journal = startJournal();
   EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
   mark(project, journal);
 
-  ASSERT_TRUE(journal_has_unsaved_edits(journal_path_for(file)));
-  const RestoredProject restored = restore_from_journal(journal_path_for(file));
+  ASSERT_TRUE(journal_has_unsaved_edits(journal_path));
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.project_path, file);
   EXPECT_EQ(restored.edits, 5u);
   EXPECT_TRUE(restored.warnings.empty());
@@ -68,65 +104,97 @@ TEST(ProjectJournal, ReplaysTheEditsOntoTheSavedProject) {
 
   save_project(file, project);
   journal.restart(file);
-  EXPECT_FALSE(journal_has_unsaved_edits(journal_path_for(file)));
+  EXPECT_FALSE(journal_has_unsaved_edits(journal_path));
   test::expect_same_project(project, read_project(file));
 }
 
-TEST(ProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
-  const fs::path dir = fresh_folder("torn");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  {
-    ProjectJournal journal = ProjectJournal::start(path, file);
-    mark(project, journal);
-  }
-  // A sixth record cut short by the crash.
-  std::ofstream(path, std::ios::app) << R"({"edit":"insert_marker","organ":"bic)";
+// "Load patient bone (same vertex order)" after a restore needs every attachment's bone vertex.
+TEST_F(SavedProjectJournal, AttachmentsKeepTheirBoneVertices) {
+  ProjectJournal journal = startJournal();
+  const MarkerPair pair{"painted", {3, 2, 1}, {3, 2, 1.5}, false};
+  MarkerSet stroke;
+  stroke.attachments = {pair, pair};
+  const std::vector<ProjectEdit> edits = {
+      InsertMarker{"biceps", MarkerKind::attachment, 1, pair, BoneVertex{"humerus", 7}},
+      RemoveMarker{"biceps", MarkerKind::attachment, 0},
+      ReplaceMarker{"biceps", MarkerKind::attachment, 2, pair, BoneVertex{"radius", 9}},
+      InsertMarker{"triceps longus", MarkerKind::attachment, 0, pair, BoneVertex{}},
+      SetMarkers{"triceps longus", stroke, {{"radius", 1}, {"radius", 2}}, std::nullopt}};
+  apply_and_append(project, journal, edits);
+  const std::vector<BoneVertex> biceps = {{"humerus", 7}, {"humerus", 813}, {"radius", 9}};
+  ASSERT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
+  for (std::size_t i = 0; i < biceps.size(); ++i)
+    EXPECT_EQ(project.organs[0].attachment_bone_vertices[i], biceps[i]);
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
+  EXPECT_EQ(restored.edits, edits.size());
+  EXPECT_TRUE(restored.warnings.empty());
+  test::expect_same_project(project, restored.project);
+  save_project(file, project);
+  test::expect_same_project(project, read_project(file));
+
+  // Bone vertices for another number of attachments are refused, leaving the organ as it was.
+  EXPECT_THROW(apply_edit(project, SetMarkers{"biceps", stroke, {{"radius", 1}}, std::nullopt}),
+               std::invalid_argument);
+  EXPECT_EQ(project.organs[0].attachment_bone_vertices.size(), biceps.size());
+}
+
+// A landmark's template point is clicked, then the app is killed before its scan point: the
+// restore gives back the half-placed pair; completing it is one edit.
+TEST_F(SavedProjectJournal, AHalfPlacedLandmarkIsRestored) {
+  ProjectJournal journal = startJournal();
+  apply_and_append(project, journal,
+                   {SetUnfinishedLandmark{"biceps", MarkerPoint{"L3", {0.1, 0.2, 0.3}, false}}});
+  RestoredProject restored = restore_from_journal(journal_path);
+  ASSERT_TRUE(restored.project.organs[0].unfinished_landmark.has_value());
+  EXPECT_EQ(restored.project.organs[0].unfinished_landmark->label, "L3");
+  test::expect_same_project(project, restored.project);
+
+  MarkerSet completed = project.organs[0].markers;
+  completed.landmarks.push_back({"L3", {0.1, 0.2, 0.3}, {5, 6, 7}, false});
+  apply_and_append(
+      project, journal,
+      {SetMarkers{"biceps", completed, project.organs[0].attachment_bone_vertices, std::nullopt},
+       SetUnfinishedLandmark{"triceps longus", std::nullopt}});
+  restored = restore_from_journal(journal_path);
+  EXPECT_EQ(restored.edits, 3u);
+  EXPECT_FALSE(restored.project.organs[0].unfinished_landmark.has_value());
+  EXPECT_FALSE(restored.project.organs[1].unfinished_landmark.has_value());
+  EXPECT_EQ(restored.project.organs[0].markers.landmarks.back().target, Eigen::Vector3d(5, 6, 7));
+  test::expect_same_project(project, restored.project);
+}
+
+TEST_F(SavedProjectJournal, ATornLastRecordIsSkippedWithAWarning) {
+  markThenCrash();
+  // A sixth record cut short by the crash.
+  std::ofstream(journal_path, std::ios::app) << R"({"edit":"insert_marker","organ":"bic)";
+
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   ASSERT_EQ(restored.warnings.size(), 1u);
   EXPECT_NE(restored.warnings[0].find("line 7 is a torn record"), std::string::npos);
   test::expect_same_project(project, restored.project);
 
   // Marking goes on after the restore: the torn tail is cut off, not built upon.
-  ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = RemoveMarker{"biceps", MarkerKind::icp, 0};
-  apply_edit(project, more);
-  resumed.append(more);
-  const RestoredProject again = restore_from_journal(path);
+  const RestoredProject again = resumeWith(RemoveMarker{"biceps", MarkerKind::icp, 0});
   EXPECT_EQ(again.edits, 6u);
   EXPECT_TRUE(again.warnings.empty());
   test::expect_same_project(project, again.project);
 }
 
-TEST(ProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
-  const fs::path dir = fresh_folder("bad_line");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  {
-    ProjectJournal journal = ProjectJournal::start(path, file);
-    mark(project, journal);
-  }
-  std::ofstream(path, std::ios::app)
+TEST_F(SavedProjectJournal, ABadLineEndsTheReplayAndResumeGoesOnBeforeIt) {
+  markThenCrash();
+  std::ofstream(journal_path, std::ios::app)
       << "{\"edit\": \"paint\"}\n"
       << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":0})"
       << "\n";
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   ASSERT_EQ(restored.warnings.size(), 1u);
   EXPECT_NE(restored.warnings[0].find("line 7 is not an edit (unknown edit 'paint'); the edits "
                                       "after it are not replayed"),
             std::string::npos);
-  ProjectJournal resumed = ProjectJournal::resume(path);
-  const ProjectEdit more = SetMarkers{"triceps longus", {}};
-  apply_edit(project, more);
-  resumed.append(more);
-  const RestoredProject again = restore_from_journal(path);
+  const RestoredProject again = resumeWith(SetMarkers{"triceps longus", {}, {}, std::nullopt});
   EXPECT_EQ(again.edits, 6u);
   EXPECT_TRUE(again.warnings.empty());
   test::expect_same_project(project, again.project);
@@ -159,11 +227,7 @@ TEST(ProjectJournal, RestoresAProjectNeverSaved) {
   EXPECT_FALSE(journal_has_unsaved_edits(journal.path()));
 }
 
-TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
-  const fs::path dir = fresh_folder("full");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
+TEST_F(SavedProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
   const int full = ::open("/dev/full", O_WRONLY);
   ASSERT_GE(full, 0);
   bool disk_full = false;
@@ -176,15 +240,15 @@ TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
     if (full_calls++ % 2 == 0) return system_write(fd, data, size / 2);
     return ::write(full, data, size);
   };
-  const std::string path = journal_path_for(file);
-  ProjectJournal journal = ProjectJournal::start(path, file, io);
+  ProjectJournal journal = startJournal(io);
   mark(project, journal);
   disk_full = true;
   const ProjectEdit lost = RemoveMarker{"biceps", MarkerKind::icp, 0};
-  expect_file_error([&] { journal.append(lost); }, path, {"No space left on device", "save"});
-  EXPECT_EQ(read_text(path).back(), '\n');  // the half-written line was cut off again
+  expect_file_error([&] { journal.append(lost); }, journal_path,
+                    {"No space left on device", "save"});
+  EXPECT_EQ(read_text(journal_path).back(), '\n');  // the half-written line was cut off again
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 5u);
   EXPECT_TRUE(restored.warnings.empty());
   test::expect_same_project(project, restored.project);
@@ -192,16 +256,11 @@ TEST(ProjectJournal, AFullDiskFailsClearlyAndKeepsTheJournalWhole) {
   disk_full = false;  // room again: the edit the user made goes in after the others
   apply_edit(project, lost);
   journal.append(lost);
-  test::expect_same_project(project, restore_from_journal(path).project);
+  test::expect_same_project(project, restore_from_journal(journal_path).project);
   ::close(full);
 }
 
-TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
-  const fs::path dir = fresh_folder("kill");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
+TEST_F(SavedProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   int done[2];
   ASSERT_EQ(::pipe(done), 0);
   const pid_t child = ::fork();
@@ -209,10 +268,13 @@ TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   if (child == 0) {
     // The app marking: one ICP marker after another, each acknowledged once appended.
     ::close(done[0]);
-    ProjectJournal journal = ProjectJournal::start(path, file);
+    ProjectJournal journal = startJournal();
     for (int i = 0;; ++i) {
-      journal.append(InsertMarker{"biceps", MarkerKind::icp, 0,
-                                  MarkerPoint{"m" + std::to_string(i), {1.0 * i, 0, 0}, false}});
+      journal.append(InsertMarker{"biceps",
+                                  MarkerKind::icp,
+                                  0,
+                                  MarkerPoint{"m" + std::to_string(i), {1.0 * i, 0, 0}, false},
+                                  {}});
       const char ack = 'x';
       if (::write(done[1], &ack, 1) != 1) ::_exit(1);
     }
@@ -228,7 +290,7 @@ TEST(ProjectJournal, KillDuringMarkingLosesAtMostTheLastEdit) {
   ::close(done[0]);
   ASSERT_TRUE(WIFSIGNALED(status));
 
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_GE(restored.edits, static_cast<std::size_t>(acknowledged));
   EXPECT_LE(restored.edits, static_cast<std::size_t>(acknowledged) + 1);
   const auto& icp = restored.project.organs[0].markers.icp;
@@ -260,17 +322,13 @@ TEST(ProjectJournal, AMistypedHeaderFieldIsNamed) {
                     "its header's 'project' is [2], not a text");
 }
 
-TEST(ProjectJournal, AnIndexThatIsNotAWholeNumberEndsTheReplayWithAWarning) {
-  // fuzz_project: "index": 1e30 was converted to an integer (undefined behaviour), -1 wrapped.
-  const fs::path dir = fresh_folder("index");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
+// fuzz_project: "index": 1e30 was converted to an integer (undefined behaviour), -1 wrapped.
+TEST_F(SavedProjectJournal, AnIndexThatIsNotAWholeNumberEndsTheReplayWithAWarning) {
   const std::pair<std::string, std::string> written_and_shown[] = {
       {"1e30", "1e+30"}, {"-1", "-1"}, {"0.5", "0.5"}, {"\"0\"", "\"0\""}};
   for (const auto& [index, shown] : written_and_shown) {
-    const std::string path = journal_path_for(file);
-    { ProjectJournal::start(path, file).append(RemoveMarker{"biceps", MarkerKind::icp, 0}); }
+    const std::string& path = journal_path;
+    { startJournal().append(RemoveMarker{"biceps", MarkerKind::icp, 0}); }
     std::ofstream(path, std::ios::app)
         << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":)" << index << "}\n"
         << R"({"edit":"remove_marker","organ":"biceps","kind":"icp","index":0})"
@@ -287,17 +345,12 @@ TEST(ProjectJournal, AnIndexThatIsNotAWholeNumberEndsTheReplayWithAWarning) {
   }
 }
 
-TEST(ProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
-  const fs::path dir = fresh_folder("stale");
-  const std::string file = (dir / "hand.plasticfit").string();
-  Project project = test::project_in(dir);
-  save_project(file, project);
-  const std::string path = journal_path_for(file);
-  ProjectJournal journal = ProjectJournal::start(path, file);
+TEST_F(SavedProjectJournal, AnEditThatDoesNotApplyIsSkippedWithAWarning) {
+  ProjectJournal journal = startJournal();
   journal.append(RemoveMarker{"deltoid", MarkerKind::icp, 0});
   journal.append(RemoveMarker{"biceps", MarkerKind::icp, 9});
   journal.append(RemoveMarker{"biceps", MarkerKind::icp, 0});
-  const RestoredProject restored = restore_from_journal(path);
+  const RestoredProject restored = restore_from_journal(journal_path);
   EXPECT_EQ(restored.edits, 1u);
   ASSERT_EQ(restored.warnings.size(), 2u);
   EXPECT_NE(restored.warnings[0].find("no organ 'deltoid'"), std::string::npos);

@@ -39,11 +39,36 @@ MarkerDocument::Organ document_organ(const Organ& organ) {
   };
   result.markers[static_cast<int>(MarkerKind::landmark)] =
       pairs(organ.markers.landmarks, MarkerKind::landmark);
-  result.markers[static_cast<int>(MarkerKind::attachment)] =
-      pairs(organ.markers.attachments, MarkerKind::attachment);
+  std::vector<MarkerRecord>& attachments = result.markers[static_cast<int>(MarkerKind::attachment)];
+  attachments = pairs(organ.markers.attachments, MarkerKind::attachment);
+  for (std::size_t k = 0; k < organ.attachment_bone_vertices.size() && k < attachments.size();
+       ++k) {
+    attachments[k].bone = organ.attachment_bone_vertices[k].bone;
+    attachments[k].bone_vertex = organ.attachment_bone_vertices[k].vertex;
+  }
   for (const MarkerPoint& point : organ.markers.icp)
     result.markers[static_cast<int>(MarkerKind::icp)].push_back(MarkerRecord::fromPoint(point));
+  if (const auto& unfinished = organ.unfinished_landmark) {
+    MarkerRecord landmark;
+    landmark.kind = MarkerKind::landmark;
+    landmark.label = unfinished->label;
+    landmark.template_point = unfinished->position;
+    landmark.locked = unfinished->locked;
+    result.markers[static_cast<int>(MarkerKind::landmark)].push_back(landmark);
+  }
   return result;
+}
+
+// The organ's markers as the document holds them (what the journal records).
+Organ marked_organ(const MarkerDocument& document, int organ) {
+  Organ marked;
+  marked.name = document.organName(organ).toStdString();
+  marked.markers = document.markerSet(organ);
+  marked.attachment_bone_vertices = document.attachmentBoneVertices(organ);
+  if (const MarkerRecord* pending = document.marker(document.pendingLandmark(organ)))
+    marked.unfinished_landmark =
+        MarkerPoint{pending->label, pending->template_point, pending->locked};
+  return marked;
 }
 
 }  // namespace
@@ -102,7 +127,10 @@ Project ProjectSession::currentProject() const {
       if (saved.name == name) organ = saved;
     organ.name = name;
     organ.template_path = marking_->meshFile(document->organName(o)).toStdString();
-    organ.markers = document->markerSet(o);
+    const Organ marked = marked_organ(*document, o);
+    organ.markers = marked.markers;
+    organ.attachment_bone_vertices = marked.attachment_bone_vertices;
+    organ.unfinished_landmark = marked.unfinished_landmark;
     for (int m = 0; m < scene->meshCount(); ++m)
       if (scene->meshName(m) == document->organName(o)) {
         const QColor color = scene->meshColor(m);
@@ -177,14 +205,14 @@ void ProjectSession::journal(const ProjectEdit& edit) {
 }
 
 void ProjectSession::journalMarkers(int organ) {
-  const std::string name = marking_->document()->organName(organ).toStdString();
-  const MarkerSet after = marking_->document()->markerSet(organ);
-  if (journaled_.count(name) == 0) {
+  Organ after = marked_organ(*marking_->document(), organ);
+  const auto before = journaled_.find(after.name);
+  if (before == journaled_.end()) {
     journalProject();
     return;
   }
-  if (const auto edit = marker_set_edit(name, journaled_[name], after)) journal(*edit);
-  journaled_[name] = after;
+  if (const auto edit = marker_set_edit(before->second, after)) journal(*edit);
+  before->second = std::move(after);
 }
 
 void ProjectSession::journalProject() {
@@ -195,8 +223,10 @@ void ProjectSession::journalProject() {
 void ProjectSession::rememberJournaled() {
   journaled_.clear();
   const MarkerDocument* document = marking_->document();
-  for (int o = 0; o < document->organCount(); ++o)
-    journaled_[document->organName(o).toStdString()] = document->markerSet(o);
+  for (int o = 0; o < document->organCount(); ++o) {
+    Organ marked = marked_organ(*document, o);
+    journaled_[marked.name] = std::move(marked);
+  }
 }
 
 void ProjectSession::setStructureChanged() {
@@ -213,11 +243,13 @@ void ProjectSession::applyProject(const Project& project) {
   if (!project.scan.path.empty())
     window_->openVolume(QString::fromStdString(project.scan.path),
                         QString::fromStdString(project.scan.series_uid));
+  // Organs and bones are known by the project's names (two templates may share a file name).
   for (const Organ& organ : project.organs)
     if (QFileInfo::exists(QString::fromStdString(organ.template_path)))
-      window_->openMesh(QString::fromStdString(organ.template_path));
+      window_->openMesh(QString::fromStdString(organ.template_path),
+                        QString::fromStdString(organ.name));
   for (const Bone& bone : project.bones) {
-    marking_->openBoneMesh(QString::fromStdString(bone.mesh));
+    marking_->openBoneMesh(QString::fromStdString(bone.mesh), QString::fromStdString(bone.name));
     if (!bone.patient_mesh.empty())
       marking_->loadPatientBone(QString::fromStdString(bone.name),
                                 QString::fromStdString(bone.patient_mesh));
