@@ -562,7 +562,7 @@ FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
 
 }  // namespace
 
-FitResult fit_attached(const FitInput& input, const FitSettings& settings,
+FitResult fit_template(const FitInput& input, const FitSettings& settings,
                        const std::function<void(const FitProgress&)>& progress,
                        const std::atomic<bool>* cancel) {
   if (!input.tet_mesh.has_tets()) throw std::invalid_argument("fit: the template has no tets");
@@ -576,6 +576,8 @@ FitResult fit_attached(const FitInput& input, const FitSettings& settings,
     if (!z.allFinite()) throw std::invalid_argument("fit: an ICP marker is not finite");
   if (settings.max_iterations_per_stage < 1)
     throw std::invalid_argument("fit: max_iterations_per_stage must be >= 1");
+  if (settings.stall_iterations < 1)
+    throw std::invalid_argument("fit: stall_iterations must be >= 1");
   if (tet_connected_components(input.tet_mesh.tets) != 1)
     throw std::invalid_argument("fit: the template's tet mesh is not one connected piece");
   if (!input.attachments.empty()) return TemplateFit(input, settings, progress, cancel).run();

@@ -113,8 +113,7 @@ struct FitResult {
 // markers on one plane, landmarks whose best fit is a mirror image). A stage that converges,
 // stalls or reaches its iteration cap ends on its best iterate (by the relinearized objective);
 // on cancel or divergence the fit returns its last accepted iterate, never a failed one.
-// (The name is historical: it fits attached and un-attached templates alike.)
-FitResult fit_attached(const FitInput& input, const FitSettings& settings,
+FitResult fit_template(const FitInput& input, const FitSettings& settings,
                        const std::function<void(const FitProgress&)>& progress = {},
                        const std::atomic<bool>* cancel = nullptr);
 

@@ -192,7 +192,7 @@ FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_di
     std::optional<SigintCancel> sigint;
     if (!cancel) cancel = sigint.emplace().flag();
     try {
-      result = fit_attached(
+      result = fit_template(
           input, fit_case.settings, [&](const FitProgress& p) { log.record(p.iteration); }, cancel);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(fit_case.path + ": " + e.what());

@@ -24,6 +24,9 @@ void for_each_setting(Settings& s, Visit&& visit) {
   visit("max_iterations_per_stage", s.max_iterations_per_stage);
   visit("icp_max_error_stop", s.icp_max_error_stop);
   visit("eta_stop", s.eta_stop);
+  visit("stage_relative_decrease_stop", s.stage_relative_decrease_stop);
+  visit("stall_iterations", s.stall_iterations);
+  visit("stall_relative_decrease", s.stall_relative_decrease);
   visit("fp_eigenvalue_floor", s.fp_eigenvalue_floor);
 }
 

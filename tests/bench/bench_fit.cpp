@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
               input.landmarks.size(), input.icp_targets.size());
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
-  const pf::FitResult r = pf::fit_attached(input, settings, [](const pf::FitProgress& p) {
+  const pf::FitResult r = pf::fit_template(input, settings, [](const pf::FitProgress& p) {
     const pf::MarkerErrors& e = p.iteration.errors;
     std::printf("  %-28s %2d objective %.6g eta %.3f evaluations %d ICP max %.3f mm (%.2f s)\n",
                 p.iteration.stage.c_str(), p.iteration.iteration, p.iteration.objective,

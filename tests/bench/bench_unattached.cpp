@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   const auto start = std::chrono::steady_clock::now();
   const pf::FitResult r =
-      pf::fit_attached(c.input, pf::FitSettings{}, [](const pf::FitProgress& p) {
+      pf::fit_template(c.input, pf::FitSettings{}, [](const pf::FitProgress& p) {
         const pf::MarkerErrors& e = p.iteration.errors;
         std::printf(
             "  %-24s %2d objective %.6g eta %.3f evaluations %d ICP mean %.3f max %.3f mm "

@@ -30,9 +30,10 @@ FitSettings quick_settings() {
   return settings;
 }
 
-void expect_refused(FitInput input, const std::string& fragment) {
+void expect_refused(FitInput input, const std::string& fragment,
+                    const FitSettings& settings = quick_settings()) {
   try {
-    fit_attached(input, quick_settings());
+    fit_template(input, settings);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -70,10 +71,20 @@ void expect_best_shape_kept(const FitInput& input, const FitResult& result) {
   EXPECT_LE(result.after.max(result.after.icp), before + 1e-6 * before);
 }
 
+TEST(BadSettings, IterationCountsBelowOneAreRefused) {
+  FitSettings no_iterations = quick_settings();
+  no_iterations.max_iterations_per_stage = 0;
+  expect_refused(held_bar(Eigen::Vector3d(0, 2, 0)), "max_iterations_per_stage must be >= 1",
+                 no_iterations);
+  FitSettings no_stall_window = quick_settings();
+  no_stall_window.stall_iterations = 0;
+  expect_refused(held_bar(Eigen::Vector3d(0, 2, 0)), "stall_iterations must be >= 1", no_stall_window);
+}
+
 TEST(UnreachableMarkers, FarOutsideTheTemplateTheFitReportsAndKeepsTheBestShape) {
   // A metre away from a 4 cm bar held at one end: out of reach of any sensible deformation.
   const FitInput input = held_bar(Eigen::Vector3d(0, 1000, 0));
-  const FitResult result = fit_attached(input, quick_settings());
+  const FitResult result = fit_template(input, quick_settings());
   expect_best_shape_kept(input, result);
   EXPECT_GT(result.after.max(result.after.icp), 100.0);  // reported, not hidden
 }
@@ -83,7 +94,7 @@ TEST(UnreachableMarkers, ContradictoryLandmarksGiveTheBestCompromise) {
   const Eigen::Vector3d tip(40, 5, 5);
   input.landmarks.push_back({"tip up", tip, tip + Eigen::Vector3d(0, 0, 20)});
   input.landmarks.push_back({"tip down", tip, tip - Eigen::Vector3d(0, 0, 20)});
-  const FitResult result = fit_attached(input, quick_settings());
+  const FitResult result = fit_template(input, quick_settings());
   expect_best_shape_kept(input, result);
   ASSERT_EQ(result.after.landmarks.size(), 2u);
   // Both cannot be met: each stays about 20 mm off, and neither is given up for the other.

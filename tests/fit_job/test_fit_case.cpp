@@ -49,7 +49,8 @@ TEST(FitCaseFolder, ReadsTemplateMarkersAndSettings) {
   write_text(dir / "attachments.csv", kAttachments);
   write_text(dir / "plasticfit.json",
              R"({"max_iterations_per_stage": 7, "keep_landmarks_in_icp_stage": false,
-                 "alpha": 500, "icp_max_error_stop": 0.25})");
+                 "alpha": 500, "icp_max_error_stop": 0.25, "stall_iterations": 6,
+                 "stall_relative_decrease": 0.01})");
   const FitCase c = read_fit_case(dir.string());
   EXPECT_EQ(c.path, dir.string());
   EXPECT_EQ(fs::path(c.template_path), dir / "template.obj");
@@ -64,6 +65,8 @@ TEST(FitCaseFolder, ReadsTemplateMarkersAndSettings) {
   EXPECT_FALSE(c.settings.keep_landmarks_in_icp_stage);
   EXPECT_EQ(c.settings.alpha, 500.0);
   EXPECT_EQ(c.settings.icp_max_error_stop, 0.25);
+  EXPECT_EQ(c.settings.stall_iterations, 6);
+  EXPECT_EQ(c.settings.stall_relative_decrease, 0.01);
   EXPECT_EQ(c.settings.eta_stop, FitSettings{}.eta_stop);  // unnamed settings keep defaults
   EXPECT_TRUE(c.high_resolution_surface.empty());
   EXPECT_TRUE(c.resume_from.empty());

@@ -54,7 +54,7 @@ double max_vertex_error(const Eigen::VectorXd& x, const Mesh& truth) {
 // Paper Fig. 4.
 TEST(AttachedFit, RecoversABentBeamStretchedTwiceInTheMiddle) {
   const test::BeamCase beam = test::bent_stretched_beam({20, 4, 4}, 150);
-  const FitResult r = fit_attached(beam.input, FitSettings{});
+  const FitResult r = fit_template(beam.input, FitSettings{});
   print_fit("beam", r);
   EXPECT_FALSE(r.diverged);
   EXPECT_LE(r.after.mean(r.after.icp), 0.1);
@@ -141,7 +141,7 @@ TEST(AttachedFit, RecoversAForwardSimulatedAnisotropicPlasticStrain) {
         Eigen::Vector3d(0.25 * length, 0, 9.5), Eigen::Vector3d(0, 0, -9.5),
         Eigen::Vector3d(0, 6, 6), Eigen::Vector3d(-0.25 * length, -6, -6)})
     input.landmarks.push_back({"", p, truth_position(p)});
-  const FitResult r = fit_attached(input, settings);
+  const FitResult r = fit_template(input, settings);
   print_fit("Fig. 21", r);
   EXPECT_FALSE(r.diverged);
 
@@ -212,7 +212,7 @@ TEST(AttachedFit, OneLandmarkPulledOutwardMakesNoSpike) {
   const EquilibriumResult plain =
       fem.solve(identity_plastic_strains(model.tet_count()), model.rest_positions());
   ASSERT_TRUE(plain.converged) << plain.reason;
-  const FitResult ours = fit_attached(input, settings);
+  const FitResult ours = fit_template(input, settings);
   print_fit("blob", ours);
   const double fem_landmark = (plain.x.segment<3>(3 * top) - pulled).norm();
   const double bend_rest =
@@ -234,7 +234,7 @@ TEST(AttachedFit, DefaultsWorkFromTwoToThirtyCentimetres) {
   std::vector<double> relative_mean, relative_max;
   for (const double scale : {0.2, 3.0}) {
     const test::BeamCase beam = test::bent_stretched_beam({12, 3, 3}, 80, scale);
-    const FitResult r = fit_attached(beam.input, FitSettings{});
+    const FitResult r = fit_template(beam.input, FitSettings{});
     print_fit(scale < 1 ? "beam 2 cm" : "beam 30 cm", r);
     const double size = bounding_box_diagonal(beam.mesh.vertices);
     relative_mean.push_back(r.after.mean(r.after.icp) / size);
@@ -255,7 +255,7 @@ TEST(AttachedFit, CancelReturnsTheBestIterateAndResumeContinues) {
   std::atomic<bool> cancel{false};
   int calls = 0;
   Eigen::VectorXd last_x;
-  const FitResult stopped = fit_attached(
+  const FitResult stopped = fit_template(
       beam.input, FitSettings{},
       [&](const FitProgress& p) {
         last_x = p.x;
@@ -268,7 +268,7 @@ TEST(AttachedFit, CancelReturnsTheBestIterateAndResumeContinues) {
   EXPECT_EQ(stopped.x, last_x);
   FitInput resume = beam.input;
   resume.initial_s = stopped.s;
-  const FitResult resumed = fit_attached(resume, FitSettings{});
+  const FitResult resumed = fit_template(resume, FitSettings{});
   print_fit("resumed", resumed);
   EXPECT_FALSE(resumed.cancelled);
   EXPECT_LT(resumed.after.max(resumed.after.icp), stopped.after.max(stopped.after.icp));
@@ -280,7 +280,7 @@ TEST(AttachedFit, RefusesAttachmentsThatDoNotHoldTheObject) {
   test::BeamCase beam = test::bent_stretched_beam({4, 1, 1}, 10);
   beam.input.attachments.resize(2);
   try {
-    fit_attached(beam.input, FitSettings{});
+    fit_template(beam.input, FitSettings{});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("do not hold"), std::string::npos) << e.what();
@@ -291,7 +291,7 @@ TEST(AttachedFit, RefusesALandmarkFarOutsideTheTemplate) {
   test::BeamCase beam = test::bent_stretched_beam({4, 1, 1}, 10);
   beam.input.landmarks.push_back({"tip", Eigen::Vector3d(50, 60, 0), Eigen::Vector3d(50, 70, 0)});
   try {
-    fit_attached(beam.input, FitSettings{});
+    fit_template(beam.input, FitSettings{});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("landmark 'tip'"), std::string::npos) << e.what();

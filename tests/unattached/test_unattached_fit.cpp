@@ -53,7 +53,7 @@ struct LoggedFit {
 const LoggedFit& logged_kidney_fit() {
   static const LoggedFit fit = [] {
     LoggedFit f;
-    f.result = fit_attached(kidney().input, FitSettings{}, [&f](const FitProgress& p) {
+    f.result = fit_template(kidney().input, FitSettings{}, [&f](const FitProgress& p) {
       f.shapes.push_back(p.x);
       f.stages.push_back(p.iteration.stage);
     });
@@ -115,7 +115,7 @@ double max_difference(const FitResult& moved, const FitResult& reference, const 
 TEST(UnattachedFit, ARigidMotionOfTheTargetsMovesAWholeFitByThatMotion) {
   const RigidMotion m = a_rigid_motion();
   const FitResult& reference = kidney_fit();
-  const FitResult r = fit_attached(rigidly_moved(kidney().input, m), FitSettings{});
+  const FitResult r = fit_template(rigidly_moved(kidney().input, m), FitSettings{});
   const double size = bounding_box_diagonal(kidney().truth.vertices);
   EXPECT_EQ(r.log.size(), reference.log.size());
   EXPECT_EQ(r.stop_reason, reference.stop_reason);
@@ -186,7 +186,7 @@ void expect_no_drift_or_spin() {
 
 std::string fit_error(const FitInput& input) {
   try {
-    fit_attached(input, FitSettings{});
+    fit_template(input, FitSettings{});
   } catch (const std::invalid_argument& e) {
     return e.what();
   }

@@ -43,7 +43,7 @@ bool FitRunner::start(std::shared_ptr<const FitInput> input, const FitSettings& 
     };
     try {
       auto result =
-          std::make_shared<FitResult>(fit_attached(*input, fit_settings, progress, &cancel_));
+          std::make_shared<FitResult>(fit_template(*input, fit_settings, progress, &cancel_));
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
       QMetaObject::invokeMethod(

@@ -1,5 +1,5 @@
 #pragma once
-// Runs pf::fit_attached in a worker thread so the app stays responsive: one signal per
+// Runs pf::fit_template in a worker thread so the app stays responsive: one signal per
 // iteration with the current shape (delivered on the GUI thread), cancel at the engine's next
 // safe point (the engine then returns the best shape so far), and the result when it ends.
 // Any source of a FitInput (a case folder, the marker model) drives the same runner.
