@@ -15,6 +15,7 @@
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
+#include "core/openblas_kernels.h"
 
 #include <algorithm>
 #include <chrono>
@@ -54,6 +55,7 @@ void report(const char* name, const pf::Mesh& surface, const pf::BinaryMask& org
 }  // namespace
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const std::string source = PLASTICFIT_SOURCE_DIR;
   const std::string folder = source + "/resources/demo/brain_case";
   const pf::Mesh template_surface = pf::read_mesh(folder + "/template.obj");

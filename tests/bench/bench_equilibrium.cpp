@@ -5,6 +5,7 @@
 #include "core/equilibrium_solver.h"
 #include "core/plastic_strain.h"
 #include "spindle_case.h"
+#include "core/openblas_kernels.h"
 
 #include <Eigen/CholmodSupport>
 
@@ -36,6 +37,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int length_cells = argc > 1 ? std::atoi(argv[1]) : 36;
   const int cross_cells = argc > 2 ? std::atoi(argv[2]) : 13;
   const int runs = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;

@@ -6,6 +6,7 @@
 // push = sum of both muscles' largest displacements (about depth + gap), wall and CPU seconds.
 // Usage: bench_separation [runs=3]
 #include "core/contact_separation.h"
+#include "core/openblas_kernels.h"
 #include "spindle_case.h"
 
 #include <algorithm>
@@ -75,6 +76,7 @@ void print(const char* label, const Row& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("two spindles (120 mm, belly radius 15 mm), 5 rings, median of %d runs\n", runs);

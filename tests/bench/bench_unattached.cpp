@@ -6,6 +6,7 @@
 // Usage: bench_unattached [max_volume_mm3=50] [icp_markers=400] [levels=4]
 #include "../unattached/kidney_case.h"
 
+#include "core/openblas_kernels.h"
 #include "core/plastic_fit.h"
 
 #include <chrono>
@@ -13,9 +14,11 @@
 #include <cstdlib>
 
 int main(int argc, char** argv) {
+  pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const double max_volume = argc > 1 ? std::atof(argv[1]) : 50.0;
   const int markers = argc > 2 ? std::atoi(argv[2]) : 400;
   const int levels = argc > 3 ? std::atoi(argv[3]) : 4;
+  std::printf("OpenBLAS kernels: %s\n", pf::openblas_core_name().c_str());
   const auto build = std::chrono::steady_clock::now();
   const pf::test::KidneyCase c = pf::test::kidney_case(levels, max_volume, markers, 3, 2.5);
   std::printf(
