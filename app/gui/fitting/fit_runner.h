@@ -7,13 +7,13 @@
 #include "core/plastic_fit.h"
 
 #include <QMetaType>
+#include "app/gui/worker_thread.h"
+
 #include <QObject>
 #include <QString>
 
 #include <atomic>
 #include <memory>
-
-class QThread;
 
 namespace pf {
 
@@ -51,13 +51,13 @@ class FitRunner : public QObject {
  private:
   void deliverResult(std::shared_ptr<FitResult> result, double seconds);
 
-  QThread* thread_ = nullptr;
   std::atomic<bool> cancel_{false};
   bool running_ = false;
   std::shared_ptr<const FitInput> input_;
   FitSettings settings_;
   std::shared_ptr<const FitResult> result_;
   double seconds_ = 0.0;
+  WorkerThread worker_;  // last: it waits for the job before the members the job uses go
 };
 
 }  // namespace pf

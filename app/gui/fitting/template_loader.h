@@ -4,12 +4,12 @@
 // meanwhile. One load at a time; the job or the error comes back on the GUI thread.
 #include "app/gui/fitting/fit_job.h"
 
+#include "app/gui/worker_thread.h"
+
 #include <QObject>
 #include <QString>
 
 #include <memory>
-
-class QThread;
 
 namespace pf {
 
@@ -36,10 +36,10 @@ class TemplateLoader : public QObject {
   void failed(const QString& message);
 
  private:
-  QThread* thread_ = nullptr;
   bool loading_ = false;
   FitCase fit_case_;
   std::unique_ptr<FitJob> job_;
+  WorkerThread worker_;  // last: it waits for the job before the members the job uses go
 };
 
 }  // namespace pf

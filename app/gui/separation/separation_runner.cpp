@@ -2,10 +2,7 @@
 
 #include "app/gui/separation/overlap_triangles.h"
 
-#include <QThread>
-
 #include <chrono>
-#include <exception>
 #include <sstream>
 
 namespace pf {
@@ -51,45 +48,27 @@ std::shared_ptr<SeparationOutcome> separate_and_write(const Project& project,
 
 SeparationRunner::SeparationRunner(QObject* parent) : QObject(parent) {}
 
-SeparationRunner::~SeparationRunner() {
-  if (thread_) {
-    thread_->wait();
-    delete thread_;
-  }
-}
+SeparationRunner::~SeparationRunner() = default;
 
 bool SeparationRunner::start(const Project& project, const SeparationSettings& settings) {
   if (running_) return false;
-  if (thread_) {
-    thread_->wait();
-    delete thread_;
-  }
   running_ = true;
   // The worker has its own copies; results come back through queued calls, which Qt drops if
   // this runner is gone by then.
-  thread_ = QThread::create([this, project, settings] {
-    try {
-      std::shared_ptr<const SeparationOutcome> outcome = separate_and_write(project, settings);
-      QMetaObject::invokeMethod(
-          this,
-          [this, outcome] {
-            outcome_ = outcome;
-            running_ = false;
-            emit finished();
-          },
-          Qt::QueuedConnection);
-    } catch (const std::exception& e) {
-      const QString message = QString::fromStdString(e.what());
-      QMetaObject::invokeMethod(
-          this,
-          [this, message] {
-            running_ = false;
-            emit failed(message);
-          },
-          Qt::QueuedConnection);
-    }
-  });
-  thread_->start();
+  worker_.start(
+      this,
+      [this, project, settings] {
+        std::shared_ptr<const SeparationOutcome> outcome = separate_and_write(project, settings);
+        deliver_to(this, [this, outcome] {
+          outcome_ = outcome;
+          running_ = false;
+          emit finished();
+        });
+      },
+      [this](const QString& message) {
+        running_ = false;
+        emit failed(message);
+      });
   emit started();
   return true;
 }

@@ -6,14 +6,14 @@
 // overlapping triangles before and after for the views. The outcome comes back on the GUI thread.
 #include "app/fit_job/muscle_separation.h"
 
+#include "app/gui/worker_thread.h"
+
 #include <QObject>
 #include <QString>
 
 #include <memory>
 #include <string>
 #include <vector>
-
-class QThread;
 
 namespace pf {
 
@@ -51,9 +51,9 @@ class SeparationRunner : public QObject {
   void failed(const QString& message);
 
  private:
-  QThread* thread_ = nullptr;
   bool running_ = false;
   std::shared_ptr<const SeparationOutcome> outcome_;
+  WorkerThread worker_;  // last: it waits for the job before the members the job uses go
 };
 
 }  // namespace pf
