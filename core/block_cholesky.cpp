@@ -155,19 +155,9 @@ void permute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
 
 // The inverse: row perm[i] becoming old row i.
 void unpermute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
-  const Eigen::Index n = b.rows(), cols = b.cols();
-  std::vector<char> done(static_cast<std::size_t>(n), 0);
-  std::vector<double> carry(static_cast<std::size_t>(cols));
-  for (Eigen::Index start = 0; start < n; ++start) {
-    if (done[start]) continue;
-    std::copy_n(b.row(start).data(), cols, carry.data());
-    Eigen::Index j = start;
-    do {
-      j = perm[j];
-      std::swap_ranges(carry.begin(), carry.end(), b.row(j).data());
-      done[j] = 1;
-    } while (j != start);
-  }
+  std::vector<int> inverse(static_cast<std::size_t>(b.rows()));
+  for (int i = 0; i < static_cast<int>(b.rows()); ++i) inverse[perm[i]] = i;
+  permute_rows(b, inverse.data());
 }
 
 }  // namespace
