@@ -39,6 +39,7 @@ add_library(pf_core STATIC
   self_intersections.cpp
   similarity_alignment.cpp
   similarity_transform.cpp
+  single_threaded_blas.cpp
   slice_contours.cpp
   stable_neo_hookean.cpp
   surface_closest_point.cpp

@@ -1,7 +1,8 @@
 #include "core/block_cholesky.h"
 
+#include "core/single_threaded_blas.h"
+
 #include <cholmod.h>
-#include <dlfcn.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -12,7 +13,9 @@
 #include <vector>
 
 extern "C" {
-void dtrsm_(const char* side, const char* uplo, const char* trans, const char* diag, const int* m,
+void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
+             int* info);
+void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
             const int* n, const double* alpha, const double* a, const int* lda, double* b,
             const int* ldb);
 void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
@@ -23,36 +26,6 @@ void dgemm_(const char* transa, const char* transb, const int* m, const int* n, 
 namespace pf {
 
 namespace {
-
-// Fewer columns per block than this make the BLAS calls on the small supernodes dominate
-// (measured: 16 columns cost ~2x per column what 300 do on a 35k-tet Laplacian factor).
-constexpr Eigen::Index kMinBlockColumns = 32;
-
-// OpenBLAS runs single-threaded while the blocks run in parallel: its own threads on top of
-// ours oversubscribe the cores, and its spin-waiting made the solves 3-4x slower in wall time
-// on a busy machine. Looked up at run time: the BLAS behind CHOLMOD may not be OpenBLAS.
-class SingleThreadedBlas {
- public:
-  SingleThreadedBlas() {
-    using Get = int (*)();
-    const auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    set_ = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    if (get && set_) {
-      threads_ = get();
-      if (threads_ > 1) set_(1);
-    }
-  }
-  ~SingleThreadedBlas() {
-    if (set_ && threads_ > 1) set_(threads_);
-  }
-  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
-  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
-
- private:
-  using Set = void (*)(int);
-  Set set_ = nullptr;
-  int threads_ = 0;
-};
 
 // The lower triangle of a compressed `a` as CHOLMOD sees a symmetric matrix (no copy).
 cholmod_sparse lower_view(const Eigen::SparseMatrix<double>& a) {
@@ -78,59 +51,84 @@ Eigen::SparseMatrix<double> compressed(const Eigen::SparseMatrix<double>& a) {
   return c;
 }
 
-// L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
-// `stride`, rows in the factor's permuted order). Supernode s is a dense column-major block
-// of nsrow x nscol at L->x + px[s]: the triangle L1 on its columns, then L2 on the rows
-// listed in L->s. In BLAS terms the right-hand sides are X^T (columns x n, leading dimension
-// `stride`), so L1^-1 X1 becomes X1^T L1^-T, and so on. `scratch` holds L2 X1 (or the
-// gathered rows for L2^T), columns x off-diagonal rows.
-void supernodal_solve(const cholmod_factor& l, double* x, int columns, int stride,
-                      std::vector<double>& scratch) {
+// Supernode s of a CHOLMOD supernodal factor: a dense column-major block of nsrow x nscol at
+// L->x + px[s], the triangle L1 on its columns and then L2 on the rows listed in L->s.
+struct Supernode {
+  int first, nscol, nsrow, below;
+  double* block;
+  const int* rows_below;
+};
+
+Supernode supernode(const cholmod_factor& l, int s) {
   const int* super = static_cast<const int*>(l.super);
   const int* pi = static_cast<const int*>(l.pi);
   const int* px = static_cast<const int*>(l.px);
-  const int* row_index = static_cast<const int*>(l.s);
-  const double* values = static_cast<const double*>(l.x);
+  Supernode n;
+  n.first = super[s];
+  n.nscol = super[s + 1] - n.first;
+  n.nsrow = pi[s + 1] - pi[s];
+  n.below = n.nsrow - n.nscol;
+  n.block = static_cast<double*>(l.x) + px[s];
+  n.rows_below = static_cast<const int*>(l.s) + pi[s] + n.nscol;
+  return n;
+}
+
+// Every supernode [L1; L2] becomes S = [L1^-1; L2 L1^-1] (the strict upper part of L1^-1's
+// square zeroed), so that each step of the solves is one matrix product: forward,
+// [z1; L2 z1] = S y1; backward, x1 = L1^-T z1 - (L2 L1^-1)^T x2 = S^T [z1; -x2]. OpenBLAS's
+// dtrsm on the many small and middle-sized triangles ran at a fraction of dgemm's speed
+// (measured: 45 % of the forward sweep's time, 600 right-hand sides, 35k-tet Laplacian).
+// The inverses of a Cholesky factor's diagonal blocks are as well conditioned as the blocks.
+void invert_supernodes(const cholmod_factor& l) {
+  tbb::parallel_for(0, static_cast<int>(l.nsuper), [&](int s) {
+    const Supernode n = supernode(l, s);
+    int info = 0;  // stays 0: a Cholesky factor's diagonal is positive
+    dtrtri_("L", "N", &n.nscol, n.block, &n.nsrow, &info);
+    for (int j = 1; j < n.nscol; ++j)
+      std::fill_n(n.block + std::size_t(j) * n.nsrow, j, 0.0);
+    if (n.below > 0) {
+      const double one = 1.0;
+      dtrmm_("R", "L", "N", "N", &n.below, &n.nscol, &one, n.block, &n.nsrow, n.block + n.nscol,
+             &n.nsrow);
+    }
+  });
+}
+
+// L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
+// `stride`, rows in the factor's permuted order), with the factor's supernodes inverted by
+// invert_supernodes. In BLAS terms the right-hand sides are X^T (columns x n, leading
+// dimension `stride`), so S y1 becomes Y1^T S^T. `scratch` holds nsrow rows of `columns`.
+void supernodal_solve(const cholmod_factor& l, double* x, int columns, int stride,
+                      std::vector<double>& scratch) {
   const int supernodes = static_cast<int>(l.nsuper);
-  const double one = 1.0, minus_one = -1.0, zero = 0.0;
-  const auto block = [&](int s, int& first, int& nscol, int& nsrow, int& below) {
-    first = super[s];
-    nscol = super[s + 1] - first;
-    nsrow = pi[s + 1] - pi[s];
-    below = nsrow - nscol;
-    scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(below) * columns));
-  };
+  const double one = 1.0, zero = 0.0;
+  const auto row = [&](int i) { return x + std::size_t(i) * stride; };
   for (int s = 0; s < supernodes; ++s) {  // L z = y
-    int first, nscol, nsrow, below;
-    block(s, first, nscol, nsrow, below);
-    const double* l1 = values + px[s];
-    double* x1 = x + std::size_t(first) * stride;
-    dtrsm_("R", "L", "T", "N", &columns, &nscol, &one, l1, &nsrow, x1, &stride);
-    if (below == 0) continue;
+    const Supernode n = supernode(l, s);
+    scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(n.nsrow) * columns));
     double* e = scratch.data();
-    dgemm_("N", "T", &columns, &below, &nscol, &one, x1, &stride, l1 + nscol, &nsrow, &zero, e,
-           &columns);
-    const int* rows = row_index + pi[s] + nscol;
-    for (int i = 0; i < below; ++i) {
-      double* target = x + std::size_t(rows[i]) * stride;
-      const double* update = e + std::size_t(i) * columns;
+    dgemm_("N", "T", &columns, &n.nsrow, &n.nscol, &one, row(n.first), &stride, n.block, &n.nsrow,
+           &zero, e, &columns);
+    for (int i = 0; i < n.nscol; ++i)
+      std::copy_n(e + std::size_t(i) * columns, columns, row(n.first + i));
+    for (int i = 0; i < n.below; ++i) {
+      double* target = row(n.rows_below[i]);
+      const double* update = e + std::size_t(n.nscol + i) * columns;
       for (int j = 0; j < columns; ++j) target[j] -= update[j];
     }
   }
   for (int s = supernodes - 1; s >= 0; --s) {  // L^T x = z
-    int first, nscol, nsrow, below;
-    block(s, first, nscol, nsrow, below);
-    const double* l1 = values + px[s];
-    double* x1 = x + std::size_t(first) * stride;
-    if (below > 0) {
-      double* e = scratch.data();
-      const int* rows = row_index + pi[s] + nscol;
-      for (int i = 0; i < below; ++i)
-        std::copy_n(x + std::size_t(rows[i]) * stride, columns, e + std::size_t(i) * columns);
-      dgemm_("N", "N", &columns, &nscol, &below, &minus_one, e, &columns, l1 + nscol, &nsrow, &one,
-             x1, &stride);
+    const Supernode n = supernode(l, s);
+    double* e = scratch.data();
+    for (int i = 0; i < n.nscol; ++i)
+      std::copy_n(row(n.first + i), columns, e + std::size_t(i) * columns);
+    for (int i = 0; i < n.below; ++i) {
+      const double* source = row(n.rows_below[i]);
+      double* negated = e + std::size_t(n.nscol + i) * columns;
+      for (int j = 0; j < columns; ++j) negated[j] = -source[j];
     }
-    dtrsm_("R", "L", "N", "N", &columns, &nscol, &one, l1, &nsrow, x1, &stride);
+    dgemm_("N", "N", &columns, &n.nscol, &n.nsrow, &one, e, &columns, n.block, &n.nsrow, &zero,
+           row(n.first), &stride);
   }
 }
 
@@ -153,32 +151,26 @@ void permute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
   }
 }
 
-// The inverse: row perm[i] becoming old row i.
-void unpermute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
-  std::vector<int> inverse(static_cast<std::size_t>(b.rows()));
-  for (int i = 0; i < static_cast<int>(b.rows()); ++i) inverse[perm[i]] = i;
-  permute_rows(b, inverse.data());
-}
-
 }  // namespace
 
 struct BlockCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
+  std::vector<int> positions;  // inverse of factor->Perm
   bool factorized = false;
   mutable tbb::enumerable_thread_specific<std::vector<double>> scratch;
 
   Impl() {
     cholmod_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
-    // Coarser supernodes than CHOLMOD's defaults (4/16/48 columns, 80/10/5 % zeros): fewer,
-    // larger BLAS calls in the solves for a few more explicit zeros (measured on a 35k-tet
-    // Laplacian: nnz(L) with zeros 3.9M -> 4.9M, solves ~20 % faster).
-    common.nrelax[0] = 16;
-    common.nrelax[1] = 32;
-    common.nrelax[2] = 96;
-    common.zrelax[1] = 0.2;
-    common.zrelax[2] = 0.1;
+    // METIS and CHOLMOD's own nested dissection, the one with the smaller factor kept. On a
+    // 35k-tet Laplacian nested dissection gives 3.4M entries (METIS 3.9M, AMD 7.3M), and the
+    // solves' cost is proportional to them. CHOLMOD's default supernode relaxation: with the
+    // supernodes' triangles inverted, small supernodes are no longer slow, and coarser ones
+    // (tried 8/24/64 and 16/32/96 columns) added up to 20 % zeros for no speed.
+    common.nmethods = 2;
+    common.method[0].ordering = CHOLMOD_METIS;
+    common.method[1].ordering = CHOLMOD_NESDIS;
     common.print = 0;
   }
   ~Impl() {
@@ -192,8 +184,9 @@ struct BlockCholesky::Impl {
   void solve_permuted(Eigen::Ref<RowMajorMatrixXd> y) const {
     const Eigen::Index cols = y.cols();
     const Eigen::Index threads = std::max(1, tbb::this_task_arena::max_concurrency());
-    const Eigen::Index blocks =
-        std::max<Eigen::Index>(1, std::min(threads, cols / kMinBlockColumns));
+    // Narrow blocks cost more per column (each streams the whole factor), but even 3 columns
+    // per core finish sooner than 6 on one.
+    const Eigen::Index blocks = std::min(threads, cols);
     const Eigen::Index width = (cols + blocks - 1) / blocks;
     const SingleThreadedBlas single_threaded_blas;
     tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
@@ -223,6 +216,8 @@ void BlockCholesky::analyze(const Eigen::SparseMatrix<double>& a) {
   if (!d.factor)
     throw std::runtime_error("CHOLMOD could not analyze a " + std::to_string(a.rows()) +
                              "-row matrix (status " + std::to_string(d.common.status) + ")");
+  d.positions.resize(d.factor->n);
+  for (int q = 0; q < static_cast<int>(d.factor->n); ++q) d.positions[d.permutation()[q]] = q;
 }
 
 bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& a) {
@@ -233,6 +228,10 @@ bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& a) {
   cholmod_factorize(&view, d.factor, &d.common);
   d.factorized = d.common.status == CHOLMOD_OK && d.factor->minor == d.factor->n &&
                  d.factor->is_super && d.factor->is_ll;
+  if (d.factorized) {
+    const SingleThreadedBlas single_threaded_blas;
+    invert_supernodes(*d.factor);
+  }
   return d.factorized;
 }
 
@@ -257,8 +256,16 @@ void BlockCholesky::solve_rows_in_place(Eigen::Ref<RowMajorMatrixXd> b) const {
   if (b.cols() == 0) return;
   permute_rows(b, d.permutation());
   d.solve_permuted(b);
-  unpermute_rows(b, d.permutation());
+  permute_rows(b, d.positions.data());
 }
+
+void BlockCholesky::solve_rows_in_factor_order(Eigen::Ref<RowMajorMatrixXd> b) const {
+  const Impl& d = *impl_;
+  check_solvable(d.factorized, b.rows(), size());
+  if (b.cols() > 0) d.solve_permuted(b);
+}
+
+const std::vector<int>& BlockCholesky::factor_positions() const { return impl_->positions; }
 
 void BlockCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const {
   const Impl& d = *impl_;

@@ -3,13 +3,15 @@
 // own solve for many right-hand sides. CHOLMOD's solve keeps them column-major, so each
 // supernode gathers and scatters one row of every right-hand side per row of L, a cache line
 // per entry; here they are held row-major (the rows a supernode touches are contiguous) and
-// split into one block of columns per core. Measured on a 35k-tet Laplacian factor, 600
-// right-hand sides, loaded machine: 0.6 ms CPU per column for the supernodal sweeps, ~1.3 ms
-// with the permutations and the Woodbury solver's mean removals, CHOLMOD's solve 1.5-2.3 ms.
+// split into one block of columns per core, and every step of the sweeps is one matrix
+// product (the supernodes' triangles are inverted after the factorization). Measured on a
+// 35k-tet Laplacian factor, 600 right-hand sides: 0.6 ms CPU per column for the sweeps on a
+// loaded Xeon with triangular solves, CHOLMOD's own solve 1.5-2.3 ms.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include <memory>
+#include <vector>
 
 namespace pf {
 
@@ -35,6 +37,12 @@ class BlockCholesky {
   // factorized, std::invalid_argument for a wrong row count. The row-major form is the fast
   // one; the column-major form copies b into it and back.
   void solve_rows_in_place(Eigen::Ref<RowMajorMatrixXd> b) const;
+  // The same solve for right-hand sides whose rows are in the factor's fill-reducing order
+  // (row i of the matrix at row factor_positions()[i] of b), the solution in that order too:
+  // for callers that gather their right-hand sides anyway and need only results that do not
+  // depend on the row order (sums, Gram matrices), it saves two permutations of b.
+  void solve_rows_in_factor_order(Eigen::Ref<RowMajorMatrixXd> b) const;
+  const std::vector<int>& factor_positions() const;  // empty before analyze()
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 

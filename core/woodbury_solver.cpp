@@ -2,9 +2,11 @@
 
 #include "core/block_cholesky.h"
 #include "core/plastic_laplacian.h"
+#include "core/single_threaded_blas.h"
 
 #include <Eigen/LU>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -40,13 +42,32 @@ Eigen::VectorXd tet_major(const Components& c) {
   return s;
 }
 
-// C += A^T A on the upper triangle (A row-major: to BLAS the column-major A^T).
-void add_gram_upper(const RowMajorMatrixXd& a, Eigen::MatrixXd& c) {
-  const int n = static_cast<int>(a.cols()), k = static_cast<int>(a.rows());
-  const int lda = std::max(1, static_cast<int>(a.outerStride()));
-  const int ldc = static_cast<int>(c.outerStride());
-  const double one = 1.0;
-  dsyrk_("U", "N", &n, &k, &one, a.data(), &lda, &one, c.data(), &ldc);
+// C += alpha A^T A on the upper triangle (A row-major: to BLAS the column-major A^T). The rows
+// are split into one block per core, each a single-threaded dsyrk into a Gram matrix of its
+// own: OpenBLAS's threaded dsyrk on a 600-column A ran at 108 GFlop/s on two cores, two
+// single-threaded ones at 77 each.
+void add_gram_upper(const Eigen::Ref<const RowMajorMatrixXd>& a, double alpha,
+                    Eigen::MatrixXd& c) {
+  const Eigen::Index k = a.cols();
+  if (k == 0) return;
+  const Eigen::Index blocks = std::max<Eigen::Index>(
+      1, std::min<Eigen::Index>(tbb::this_task_arena::max_concurrency(), a.rows() / 256));
+  const Eigen::Index height = (a.rows() + blocks - 1) / blocks;
+  std::vector<Eigen::MatrixXd> partial(static_cast<std::size_t>(blocks - 1));
+  const SingleThreadedBlas single_threaded_blas;
+  tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
+    const Eigen::Index first = b * height, rows = std::min(height, a.rows() - first);
+    Eigen::MatrixXd& out = b == 0 ? c : partial[b - 1];
+    if (b > 0) out = Eigen::MatrixXd::Zero(k, k);
+    if (rows <= 0) return;
+    const int n = static_cast<int>(k), depth = static_cast<int>(rows);
+    const int lda = std::max(1, static_cast<int>(a.outerStride()));
+    const int ldc = static_cast<int>(out.outerStride());
+    const double beta = b == 0 ? 1.0 : 0.0;
+    dsyrk_("U", "N", &n, &depth, &alpha, a.data() + first * a.outerStride(), &lda, &beta,
+           out.data(), &ldc);
+  });
+  for (const Eigen::MatrixXd& p : partial) c.triangularView<Eigen::Upper>() += p;
 }
 
 // The mean of every column of g as a row, as a product (a streaming pass over row-major g).
@@ -56,13 +77,21 @@ Eigen::RowVectorXd column_means(const Eigen::Ref<const RowMajorMatrixXd>& g) {
 
 // y += op(A) x with op(A) = A or A^T: a pass over a Z of often a gigabyte, memory-bound, so
 // worth both cores.
-void add_product(const Eigen::MatrixXd& a, bool transposed, const Eigen::VectorXd& x,
-                 Eigen::VectorXd& y) {
+void add_product(const Eigen::Ref<const Eigen::MatrixXd>& a, bool transposed,
+                 const Eigen::VectorXd& x, Eigen::VectorXd& y) {
   const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
   const int lda = std::max(1, static_cast<int>(a.outerStride())), one_step = 1;
   const double one = 1.0;
   dgemv_(transposed ? "T" : "N", &rows, &cols, &one, a.data(), &lda, x.data(), &one_step, &one,
          y.data(), &one_step);
+}
+
+// The sum of every column of row-major g (a threaded pass).
+Eigen::VectorXd column_sums(const RowMajorMatrixXd& g) {
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(g.cols());
+  const Eigen::Map<const Eigen::MatrixXd> transposed(g.data(), g.cols(), g.rows());
+  add_product(transposed, false, Eigen::VectorXd::Ones(g.rows()), sums);
+  return sums;
 }
 
 // Whether the graph of the off-diagonal entries connects all rows (else L has more than 6
@@ -97,6 +126,7 @@ struct WoodburySolver::Impl {
   Eigen::MatrixXd z;
   Eigen::MatrixXd z_psi;  // Z Psi (k x 6)
   Eigen::PartialPivLU<Eigen::MatrixXd> capacitance;
+  RowMajorMatrixXd component_buffer;
   bool prepared = false;
 
   // Lsc^+ applied to every column of g in place: the minimum-norm solution of Lsc x = g - mean.
@@ -109,11 +139,25 @@ struct WoodburySolver::Impl {
     g.rowwise() -= column_means(g);
   }
 
-  // Component c of Z transposed into w (m x k): the right-hand sides of the Laplacian solve,
-  // row t being Z's column 6 t + c (contiguous in Z).
-  void component_transposed(int component, RowMajorMatrixXd& w) const {
-    tbb::parallel_for(Eigen::Index(0), m,
-                      [&](Eigen::Index t) { w.row(t) = z.col(6 * t + component).transpose(); });
+  // Sum over the tets of each component of Z's rows times `factor` (k x 6): one pass over Z,
+  // which as a column-major 6k x m matrix has row i + k c, column t for Z(i, 6 t + c).
+  Eigen::MatrixXd component_sums(double factor) const {
+    const Eigen::Index k = z.rows();
+    const Eigen::Map<const Eigen::MatrixXd> by_tet(z.data(), 6 * k, m);
+    Eigen::VectorXd sums = Eigen::VectorXd::Zero(6 * k);
+    add_product(by_tet, false, Eigen::VectorXd::Constant(m, factor), sums);
+    return Eigen::Map<const Eigen::MatrixXd>(sums.data(), k, 6);
+  }
+
+  // The right-hand sides of component c's Laplacian solve, minus their means (the first step
+  // of Lsc^+): row t of Z_c^T (Z's column 6 t + c, contiguous in Z) for the grounded tets
+  // t = 1..m-1, each at its row in the grounded factor's order.
+  void gather_centred_component(int component, const Eigen::Ref<const Eigen::VectorXd>& mean,
+                                RowMajorMatrixXd& w) const {
+    const std::vector<int>& position = grounded.factor_positions();
+    tbb::parallel_for(Eigen::Index(1), m, [&](Eigen::Index t) {
+      w.row(position[t - 1]) = (z.col(6 * t + component) - mean).transpose();
+    });
   }
 
   // B^-1 g = (L^2)^+ g - P_N g: (Lsc^+)^2 per component over the weight squared, minus the
@@ -174,16 +218,23 @@ void WoodburySolver::prepare(Eigen::MatrixXd marker_rows) {
 
   // M = [[I + W^T W - (Z Psi)(Z Psi)^T, -Z Psi], [-(Z Psi)^T, 0]] with W = L^+ Z^T: one
   // component at a time, so only one m x k block of W is ever held.
+  d.z_psi = d.component_sums(1.0 / std::sqrt(static_cast<double>(d.m)));
+  const Eigen::MatrixXd means = d.z_psi / std::sqrt(static_cast<double>(d.m));
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(k, k);
-  d.z_psi.resize(k, 6);
-  const double inv_sqrt_m = 1.0 / std::sqrt(static_cast<double>(d.m));
-  RowMajorMatrixXd w(d.m, k);  // one buffer for all components: fresh pages cost page faults
+  // Lsc^+ Z_c^T for the grounded tets, in the factor's row order (the Gram matrix does not
+  // depend on it), in a buffer kept across iterations: fresh pages of a few hundred megabytes
+  // cost as much in page faults as filling them.
+  RowMajorMatrixXd& w = d.component_buffer;
+  w.resize(d.m - 1, k);
   for (int c = 0; c < 6; ++c) {
-    d.component_transposed(c, w);
-    d.z_psi.col(c) = w.transpose() * Eigen::VectorXd::Constant(d.m, inv_sqrt_m);
-    d.apply_scalar_pseudo_inverse(w);
-    w /= d.weight[c];
-    add_gram_upper(w, gram);
+    d.gather_centred_component(c, means.col(c), w);
+    d.grounded.solve_rows_in_factor_order(w);
+    // The solution's mean over all m tets (tet 0's entry is 0) comes out as a rank-one term,
+    // (W - 1 mu^T)^T (W - 1 mu^T) = W^T W - m mu mu^T: a pass over W less than subtracting it.
+    const Eigen::VectorXd mu = column_sums(w) / static_cast<double>(d.m);
+    const double scale = 1.0 / (d.weight[c] * d.weight[c]);
+    add_gram_upper(w, scale, gram);
+    gram.selfadjointView<Eigen::Upper>().rankUpdate(mu, -scale * static_cast<double>(d.m));
   }
   Eigen::MatrixXd capacitance = Eigen::MatrixXd::Zero(k + 6, k + 6);
   capacitance.topLeftCorner(k, k) = gram.selfadjointView<Eigen::Upper>();

@@ -15,7 +15,10 @@
 namespace pf {
 
 struct WoodburyOptions {
-  double target_relative_residual = 1e-12;  // |h - H y| / |h| at which refinement stops
+  // |h - H y| / |h| at which refinement stops: far below what a Gauss-Newton step needs (Z is
+  // only as accurate as the equilibria, ~1e-8), and one step fewer than 1e-12 costs (four
+  // passes over a Z of often a gigabyte).
+  double target_relative_residual = 1e-10;
   int max_refinement_steps = 3;
 };
 
