@@ -15,6 +15,9 @@
 extern "C" {
 void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
              int* info);
+void dtrsm_(const char* side, const char* uplo, const char* trans, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
 void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
             const int* n, const double* alpha, const double* a, const int* lda, double* b,
             const int* ldb);
@@ -84,8 +87,7 @@ void invert_supernodes(const cholmod_factor& l) {
     const Supernode n = supernode(l, s);
     int info = 0;  // stays 0: a Cholesky factor's diagonal is positive
     dtrtri_("L", "N", &n.nscol, n.block, &n.nsrow, &info);
-    for (int j = 1; j < n.nscol; ++j)
-      std::fill_n(n.block + std::size_t(j) * n.nsrow, j, 0.0);
+    for (int j = 1; j < n.nscol; ++j) std::fill_n(n.block + std::size_t(j) * n.nsrow, j, 0.0);
     if (n.below > 0) {
       const double one = 1.0;
       dtrmm_("R", "L", "N", "N", &n.below, &n.nscol, &one, n.block, &n.nsrow, n.block + n.nscol,
@@ -95,40 +97,61 @@ void invert_supernodes(const cholmod_factor& l) {
 }
 
 // L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
-// `stride`, rows in the factor's permuted order), with the factor's supernodes inverted by
-// invert_supernodes. In BLAS terms the right-hand sides are X^T (columns x n, leading
-// dimension `stride`), so S y1 becomes Y1^T S^T. `scratch` holds nsrow rows of `columns`.
-void supernodal_solve(const cholmod_factor& l, double* x, int columns, int stride,
-                      std::vector<double>& scratch) {
+// `stride`, rows in the factor's permuted order), the supernodes as `kernels` says. In BLAS
+// terms the right-hand sides are X^T (columns x n, leading dimension `stride`), so L1^-1 y1
+// becomes Y1^T L1^-T, and so on. `scratch` holds up to nsrow rows of `columns`.
+void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, double* x,
+                      int columns, int stride, std::vector<double>& scratch) {
+  const bool inverted = kernels == BlockCholesky::Kernels::inverted;
   const int supernodes = static_cast<int>(l.nsuper);
-  const double one = 1.0, zero = 0.0;
+  const double one = 1.0, minus_one = -1.0, zero = 0.0;
   const auto row = [&](int i) { return x + std::size_t(i) * stride; };
   for (int s = 0; s < supernodes; ++s) {  // L z = y
     const Supernode n = supernode(l, s);
     scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(n.nsrow) * columns));
-    double* e = scratch.data();
-    dgemm_("N", "T", &columns, &n.nsrow, &n.nscol, &one, row(n.first), &stride, n.block, &n.nsrow,
-           &zero, e, &columns);
-    for (int i = 0; i < n.nscol; ++i)
-      std::copy_n(e + std::size_t(i) * columns, columns, row(n.first + i));
+    double* x1 = row(n.first);
+    double* below = scratch.data();  // L2 z1, row by row
+    if (inverted) {                  // [z1; L2 z1] = S y1, z1 copied back
+      dgemm_("N", "T", &columns, &n.nsrow, &n.nscol, &one, x1, &stride, n.block, &n.nsrow, &zero,
+             below, &columns);
+      for (int i = 0; i < n.nscol; ++i)
+        std::copy_n(below + std::size_t(i) * columns, columns, row(n.first + i));
+      below += std::size_t(n.nscol) * columns;
+    } else {
+      dtrsm_("R", "L", "T", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
+      if (n.below > 0)
+        dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, x1, &stride, n.block + n.nscol,
+               &n.nsrow, &zero, below, &columns);
+    }
     for (int i = 0; i < n.below; ++i) {
       double* target = row(n.rows_below[i]);
-      const double* update = e + std::size_t(n.nscol + i) * columns;
+      const double* update = below + std::size_t(i) * columns;
       for (int j = 0; j < columns; ++j) target[j] -= update[j];
     }
   }
   for (int s = supernodes - 1; s >= 0; --s) {  // L^T x = z
     const Supernode n = supernode(l, s);
+    double* x1 = row(n.first);
     double* e = scratch.data();
-    for (int i = 0; i < n.nscol; ++i)
-      std::copy_n(row(n.first + i), columns, e + std::size_t(i) * columns);
-    for (int i = 0; i < n.below; ++i) {
-      const double* source = row(n.rows_below[i]);
-      double* negated = e + std::size_t(n.nscol + i) * columns;
-      for (int j = 0; j < columns; ++j) negated[j] = -source[j];
+    if (inverted) {  // x1 = S^T [z1; -x2]
+      for (int i = 0; i < n.nscol; ++i)
+        std::copy_n(row(n.first + i), columns, e + std::size_t(i) * columns);
+      for (int i = 0; i < n.below; ++i) {
+        const double* source = row(n.rows_below[i]);
+        double* negated = e + std::size_t(n.nscol + i) * columns;
+        for (int j = 0; j < columns; ++j) negated[j] = -source[j];
+      }
+      dgemm_("N", "N", &columns, &n.nscol, &n.nsrow, &one, e, &columns, n.block, &n.nsrow, &zero,
+             x1, &stride);
+      continue;
     }
-    dgemm_("N", "N", &columns, &n.nscol, &n.nsrow, &one, e, &columns, n.block, &n.nsrow, &zero,
-           row(n.first), &stride);
+    if (n.below > 0) {  // z1 -= L2^T x2, then x1 = L1^-T z1
+      for (int i = 0; i < n.below; ++i)
+        std::copy_n(row(n.rows_below[i]), columns, e + std::size_t(i) * columns);
+      dgemm_("N", "N", &columns, &n.nscol, &n.below, &minus_one, e, &columns, n.block + n.nscol,
+             &n.nsrow, &one, x1, &stride);
+    }
+    dtrsm_("R", "L", "N", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
   }
 }
 
@@ -155,22 +178,33 @@ void permute_rows(Eigen::Ref<RowMajorMatrixXd> b, const int* perm) {
 
 struct BlockCholesky::Impl {
   cholmod_common common;
+  const Kernels kernels;
   cholmod_factor* factor = nullptr;
   std::vector<int> positions;  // inverse of factor->Perm
   bool factorized = false;
   mutable tbb::enumerable_thread_specific<std::vector<double>> scratch;
 
-  Impl() {
+  explicit Impl(Kernels k) : kernels(k) {
     cholmod_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
     // METIS and CHOLMOD's own nested dissection, the one with the smaller factor kept. On a
     // 35k-tet Laplacian nested dissection gives 3.4M entries (METIS 3.9M, AMD 7.3M), and the
-    // solves' cost is proportional to them. CHOLMOD's default supernode relaxation: with the
-    // supernodes' triangles inverted, small supernodes are no longer slow, and coarser ones
-    // (tried 8/24/64 and 16/32/96 columns) added up to 20 % zeros for no speed.
+    // solves' cost is proportional to them.
     common.nmethods = 2;
     common.method[0].ordering = CHOLMOD_METIS;
     common.method[1].ordering = CHOLMOD_NESDIS;
+    if (kernels == Kernels::triangular) {
+      // Coarser supernodes than CHOLMOD's defaults (4/16/48 columns, 80/10/5 % zeros): fewer,
+      // larger triangular solves for a few more explicit zeros (measured on a 35k-tet
+      // Laplacian: nnz(L) with zeros 3.9M -> 4.9M, solves ~20 % faster). With the triangles
+      // inverted small supernodes are no longer slow, and coarser ones (tried 8/24/64 and
+      // 16/32/96 columns) only added zeros.
+      common.nrelax[0] = 16;
+      common.nrelax[1] = 32;
+      common.nrelax[2] = 96;
+      common.zrelax[1] = 0.2;
+      common.zrelax[2] = 0.1;
+    }
     common.print = 0;
   }
   ~Impl() {
@@ -192,7 +226,7 @@ struct BlockCholesky::Impl {
     tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
       const Eigen::Index first = b * width, count = std::min(width, cols - first);
       if (count <= 0) return;
-      supernodal_solve(*factor, y.data() + first, static_cast<int>(count),
+      supernodal_solve(*factor, kernels, y.data() + first, static_cast<int>(count),
                        static_cast<int>(y.outerStride()), scratch.local());
     });
   }
@@ -200,7 +234,7 @@ struct BlockCholesky::Impl {
   const int* permutation() const { return static_cast<const int*>(factor->Perm); }
 };
 
-BlockCholesky::BlockCholesky() : impl_(std::make_unique<Impl>()) {}
+BlockCholesky::BlockCholesky(Kernels kernels) : impl_(std::make_unique<Impl>(kernels)) {}
 BlockCholesky::~BlockCholesky() = default;
 BlockCholesky::BlockCholesky(BlockCholesky&&) noexcept = default;
 BlockCholesky& BlockCholesky::operator=(BlockCholesky&&) noexcept = default;
@@ -228,7 +262,7 @@ bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& a) {
   cholmod_factorize(&view, d.factor, &d.common);
   d.factorized = d.common.status == CHOLMOD_OK && d.factor->minor == d.factor->n &&
                  d.factor->is_super && d.factor->is_ll;
-  if (d.factorized) {
+  if (d.factorized && d.kernels == Kernels::inverted) {
     const SingleThreadedBlas single_threaded_blas;
     invert_supernodes(*d.factor);
   }

@@ -121,7 +121,7 @@ struct WoodburySolver::Impl {
   Eigen::Index m = 0;
   std::array<double, 6> weight{};
   Eigen::SparseMatrix<double> laplacian;
-  BlockCholesky grounded;
+  BlockCholesky grounded{BlockCholesky::Kernels::inverted};
 
   Eigen::MatrixXd z;
   Eigen::MatrixXd z_psi;  // Z Psi (k x 6)

@@ -31,19 +31,42 @@ double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / b.norm();
 }
 
+constexpr BlockCholesky::Kernels kBothKernels[] = {BlockCholesky::Kernels::triangular,
+                                                   BlockCholesky::Kernels::inverted};
+
 TEST(BlockCholesky, SolvesMatchASimplicialCholeskyForAnyNumberOfColumns) {
   const Eigen::SparseMatrix<double> a = grounded_laplacian();
-  BlockCholesky cholesky;
-  ASSERT_TRUE(cholesky.factorize(a));
   const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> reference(a);
-  for (const int columns : {1, 5, 100}) {
-    const Eigen::MatrixXd b = gaussian_matrix(a.rows(), columns, 3 + columns);
-    const Eigen::MatrixXd expected = reference.solve(b);
-    EXPECT_LT(relative_difference(cholesky.solve(b), expected), 1e-12) << columns;
-    RowMajorMatrixXd rows = b;
-    cholesky.solve_rows_in_place(rows);
-    EXPECT_LT(relative_difference(rows, expected), 1e-12) << columns;
-    EXPECT_LT((a * rows - b).norm(), 1e-12 * b.norm()) << columns;
+  for (const BlockCholesky::Kernels kernels : kBothKernels) {
+    BlockCholesky cholesky(kernels);
+    ASSERT_TRUE(cholesky.factorize(a));
+    for (const int columns : {1, 2, 5, 100}) {
+      const Eigen::MatrixXd b = gaussian_matrix(a.rows(), columns, 3 + columns);
+      const Eigen::MatrixXd expected = reference.solve(b);
+      EXPECT_LT(relative_difference(cholesky.solve(b), expected), 1e-12) << columns;
+      RowMajorMatrixXd rows = b;
+      cholesky.solve_rows_in_place(rows);
+      EXPECT_LT(relative_difference(rows, expected), 1e-12) << columns;
+      EXPECT_LT((a * rows - b).norm(), 1e-12 * b.norm()) << columns;
+    }
+  }
+}
+
+TEST(BlockCholesky, SolvesRightHandSidesGatheredInTheFactorsOrder) {
+  const Eigen::SparseMatrix<double> a = grounded_laplacian();
+  const Eigen::MatrixXd b = gaussian_matrix(a.rows(), 70, 17);
+  const Eigen::MatrixXd expected = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>>(a).solve(b);
+  for (const BlockCholesky::Kernels kernels : kBothKernels) {
+    BlockCholesky cholesky(kernels);
+    ASSERT_TRUE(cholesky.factorize(a));
+    const std::vector<int>& position = cholesky.factor_positions();
+    ASSERT_EQ(static_cast<Eigen::Index>(position.size()), a.rows());
+    RowMajorMatrixXd gathered(b.rows(), b.cols());
+    for (Eigen::Index i = 0; i < b.rows(); ++i) gathered.row(position[i]) = b.row(i);
+    cholesky.solve_rows_in_factor_order(gathered);
+    Eigen::MatrixXd solved(b.rows(), b.cols());
+    for (Eigen::Index i = 0; i < b.rows(); ++i) solved.row(i) = gathered.row(position[i]);
+    EXPECT_LT(relative_difference(solved, expected), 1e-12);
   }
 }
 
@@ -66,12 +89,14 @@ TEST(BlockCholesky, SolvesABlockOfColumnsInPlaceAndLeavesTheOthers) {
 }
 
 TEST(BlockCholesky, RefactorizesNewValuesOnTheSamePattern) {
-  BlockCholesky cholesky;
-  ASSERT_TRUE(cholesky.factorize(grounded_laplacian()));
-  const Eigen::SparseMatrix<double> shifted = grounded_laplacian(0.5);
-  ASSERT_TRUE(cholesky.factorize(shifted));
-  const Eigen::MatrixXd b = gaussian_matrix(shifted.rows(), 40, 5);
-  EXPECT_LT((shifted * cholesky.solve(b) - b).norm(), 1e-12 * b.norm());
+  for (const BlockCholesky::Kernels kernels : kBothKernels) {
+    BlockCholesky cholesky(kernels);
+    ASSERT_TRUE(cholesky.factorize(grounded_laplacian()));
+    const Eigen::SparseMatrix<double> shifted = grounded_laplacian(0.5);
+    ASSERT_TRUE(cholesky.factorize(shifted));
+    const Eigen::MatrixXd b = gaussian_matrix(shifted.rows(), 40, 5);
+    EXPECT_LT((shifted * cholesky.solve(b) - b).norm(), 1e-12 * b.norm());
+  }
 }
 
 TEST(BlockCholesky, RefusesIndefiniteMatricesAndWrongRightHandSides) {
