@@ -3,10 +3,10 @@
 // own solve for many right-hand sides. CHOLMOD's solve keeps them column-major, so each
 // supernode gathers and scatters one row of every right-hand side per row of L, a cache line
 // per entry; here they are held row-major (the rows a supernode touches are contiguous) and
-// split into one block of columns per core, and every step of the sweeps is one matrix
-// product (the supernodes' triangles are inverted after the factorization). Measured on a
-// 35k-tet Laplacian factor, 600 right-hand sides: 0.6 ms CPU per column for the sweeps on a
-// loaded Xeon with triangular solves, CHOLMOD's own solve 1.5-2.3 ms.
+// split into one block of columns per core. Measured on a 35k-tet Laplacian factor, 600
+// right-hand sides: CHOLMOD's own solve 1.5-2.3 ms CPU per column and these sweeps 0.6 ms (a
+// loaded Xeon, triangular kernels); 0.4 ms with inverted kernels and nested dissection (an
+// idle AMD EPYC, OpenBLAS's AVX-512 kernels).
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 

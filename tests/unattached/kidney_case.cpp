@@ -44,7 +44,11 @@ KidneyCase kidney_case(int levels, double max_volume, int icp_markers, unsigned 
   TetMeshOptions options;
   options.max_volume = max_volume;
   c.template_mesh = tetrahedralize_surface(sphere.vertices, sphere.triangles, options);
-  c.map = [scale](const Eigen::Vector3d& p) { return scale * kidney_map(p / scale); };
+  // The return type is spelled out: deduced, it would be an Eigen expression that refers to
+  // kidney_map's temporary result after the lambda returns.
+  c.map = [scale](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return scale * kidney_map(p / scale);
+  };
   c.truth = mapped_mesh(c.template_mesh, c.map);
   c.input.tet_mesh = c.template_mesh;
   c.input.landmarks = extreme_landmarks(sphere.vertices, c.map);
