@@ -451,7 +451,7 @@ class GuiMarkingTest : public QObject {
     shot("worst_error");
   }
 
-  void project_saves_and_reopens_with_its_markers() {
+  void project_saves_and_reopens_with_its_markers_and_colours() {
     tools()->setTool(MarkingTool::Icp);
     SliceView* sagittal = slice(SliceOrientation::Sagittal);
     QWidget* area = sagittal->renderArea();
@@ -459,6 +459,8 @@ class GuiMarkingTest : public QObject {
     for (const QPoint& offset : {QPoint(-30, 10), QPoint(20, -25)})
       left_click(area, centre + offset);
     QVERIFY(window_->session()->isModified());
+    const QColor organ_color(0x12, 0xab, 0xff);  // not one of the scene's palette colours
+    window_->scene()->setMeshColor(0, organ_color);
     const QString path = fresh_dir("project") + "/brain.plasticfit";
     QVERIFY(window_->session()->saveProject(path));
     QVERIFY(!window_->session()->isModified());
@@ -479,6 +481,7 @@ class GuiMarkingTest : public QObject {
     shot("project_reopened");
     QCOMPARE(window_->scanPath(), QFileInfo(demo_.scan).absoluteFilePath());
     QCOMPARE(window_->scene()->meshCount(), 1);
+    QCOMPARE(window_->scene()->meshColor(0), organ_color);
     QCOMPARE(document()->organName(tools()->activeOrgan()), QString("brain_template.obj"));
     expectSameMarkers(document()->markerSet(tools()->activeOrgan()), saved);
     QVERIFY(!window_->session()->isModified());

@@ -245,9 +245,13 @@ void ProjectSession::applyProject(const Project& project) {
                         QString::fromStdString(project.scan.series_uid));
   // Organs and bones are known by the project's names (two templates may share a file name).
   for (const Organ& organ : project.organs)
-    if (QFileInfo::exists(QString::fromStdString(organ.template_path)))
-      window_->openMesh(QString::fromStdString(organ.template_path),
-                        QString::fromStdString(organ.name));
+    if (QFileInfo::exists(QString::fromStdString(organ.template_path)) &&
+        window_->openMesh(QString::fromStdString(organ.template_path),
+                          QString::fromStdString(organ.name))) {
+      ViewerScene* scene = window_->scene();
+      scene->setMeshColor(scene->meshCount() - 1,
+                          QColor(organ.color[0], organ.color[1], organ.color[2]));
+    }
   for (const Bone& bone : project.bones) {
     marking_->openBoneMesh(QString::fromStdString(bone.mesh), QString::fromStdString(bone.name));
     if (!bone.patient_mesh.empty())
