@@ -1,10 +1,11 @@
 // Benchmark (not a test): one Gauss-Newton linear solve H y = h, H = L^2 + Z^T Z, by the
 // Woodbury solver (capacitance matrix + refinement) against matrix-free conjugate gradients,
 // as in the paper's Table 1. Usage:
-//   bench_woodbury [cells_per_axis=18] [runs=3] [full_cg_rows=600] [cg_cap=5000] [rows...]
+//   bench_woodbury [cells_per_axis=18] [runs=3] [full_cg_rows=600] [cg_cap=20000] [rows...]
 // A box of cells_per_axis^3 cells x 6 tets (18 -> 34992 tets, 6m = 209952). CG's time is its
 // median time per iteration times its iterations to a relative residual of 1e-6; CG runs to
-// the end once, for full_cg_rows marker rows (its iteration count is used for every row count).
+// the end once, for full_cg_rows marker rows (its iteration count is used for every row count;
+// ~5 700 iterations, ~6 minutes, at 600 rows: full_cg_rows=0 skips it).
 // Marker row counts: 300 600 1300 unless given.
 #include "core/box_tet_mesh.h"
 #include "core/conjugate_gradient.h"
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   const int cells = argc > 1 ? std::atoi(argv[1]) : 18;
   const int runs = argc > 2 ? std::atoi(argv[2]) : 3;
   const int full_cg_rows = argc > 3 ? std::atoi(argv[3]) : 600;
-  const int cg_cap = argc > 4 ? std::atoi(argv[4]) : 5000;
+  const int cg_cap = argc > 4 ? std::atoi(argv[4]) : 20000;
   std::vector<int> row_counts;
   for (int i = 5; i < argc; ++i) row_counts.push_back(std::atoi(argv[i]));
   if (row_counts.empty()) row_counts = {300, 600, 1300};
