@@ -97,6 +97,16 @@ class GuiFittingTest : public QObject {
     QDir().mkpath(output_dir);
     coarse_case_ = write_box_case("coarse_case", 8, 10);
     fine_case_ = write_box_case("fine_case", 12, 30);
+    // The fine case with stops it cannot reach before its iteration caps: the tests that scroll
+    // or cancel while a fit runs need it to run for a while, and with the case's own stops a
+    // fast machine finished it within one scroll, or before the cancel (sent from a progress
+    // report that arrives queued while the fit goes on) got to it.
+    fine_case_every_iteration_ = fine_case_ + "/every_iteration.json";
+    std::ofstream(fine_case_every_iteration_.toStdString())
+        << R"({"template": "template.obj", "icp": "icp.csv", "attachments": "attachments.csv",)"
+        << R"( "settings": {"eta_stop": 0, "max_iterations_per_stage": 30,)"
+        << R"( "icp_max_error_stop": 1e-9, "stage_relative_decrease_stop": 0,)"
+        << R"( "stall_iterations": 1000}})";
   }
 
   void init() {
@@ -180,7 +190,7 @@ class GuiFittingTest : public QObject {
   }
 
   void runs_a_fit_from_the_panel_while_the_slices_scroll() {
-    QVERIFY(openCase(fine_case_));
+    QVERIFY(openCase(fine_case_every_iteration_));
     QVERIFY(fitting()->panel()->runButton()->isEnabled());
     save(window_->grab().toImage(), "1_case_opened");
     QSignalSpy progressed(fitting()->runner(), &FitRunner::progressed);
@@ -227,7 +237,7 @@ class GuiFittingTest : public QObject {
   }
 
   void cancel_keeps_the_best_shape() {
-    QVERIFY(openCase(fine_case_));
+    QVERIFY(openCase(fine_case_every_iteration_));
     FitRunner* runner = fitting()->runner();
     std::vector<Vertices> shapes;
     connect(runner, &FitRunner::progressed, this, [&](const FitIteration&, const Vertices& shape) {
@@ -463,7 +473,7 @@ class GuiFittingTest : public QObject {
            fitting()->job() != nullptr;
   }
 
-  QString coarse_case_, fine_case_;
+  QString coarse_case_, fine_case_, fine_case_every_iteration_;
   std::unique_ptr<MainWindow> window_;
 };
 
