@@ -90,7 +90,8 @@ struct Organ {
   std::optional<MarkerPoint> unfinished_landmark;
   FitSettings settings;
   OrganResult result;
-  std::array<std::uint8_t, 3> color{200, 80, 80};  // sRGB, "#rrggbb" in the file
+  // sRGB, "#rrggbb" in the file; none: the viewer's colour for the next mesh.
+  std::optional<std::array<std::uint8_t, 3>> color;
 };
 
 struct Bone {

@@ -273,7 +273,7 @@ json project_json(const Project& project, const fs::path& dir) {
     put_path(result, "tet_mesh", organ.result.tet_mesh, dir);
     put_path(result, "report", organ.result.report, dir);
     if (!result.empty()) item["result"] = result;
-    item["color"] = color_text(organ.color);
+    if (organ.color) item["color"] = color_text(*organ.color);
     root["organs"].push_back(item);
   }
   root["bones"] = json::array();

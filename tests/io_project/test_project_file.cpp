@@ -38,6 +38,10 @@ TEST(ProjectFile, ReReadsIdenticallyAndRewritesTheSameText) {
   test::expect_same_project(project, read);
   EXPECT_EQ(read.organs[0].marker_files.icp, (dir / "biceps.icp.mrk.json").string());
   EXPECT_EQ(project_file_text(file, read), read_text(file));
+  // A colour is kept as given; an organ without one has none (the viewer then picks one).
+  ASSERT_TRUE(read.organs[0].color);
+  EXPECT_EQ(*read.organs[0].color, (std::array<std::uint8_t, 3>{0x12, 0xab, 0xff}));
+  EXPECT_FALSE(read.organs[1].color);
 
   const std::string text = read_text(file);
   EXPECT_NE(text.find("\"version\": 1"), std::string::npos);

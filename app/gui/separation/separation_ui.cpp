@@ -106,8 +106,10 @@ void SeparationUi::showOutcome() {
   std::vector<QColor> colors;
   for (std::size_t i = 0; i < input.muscles.size(); ++i) {
     results[input.muscles[i].name] = outcome->separated[i];
-    const auto color = separated_project_.organ(input.muscles[i].name).color;
-    colors.emplace_back(color[0], color[1], color[2]);
+    // An organ that has no colour of its own yet (no mesh shown) is drawn in the project
+    // format's traditional red.
+    const auto& color = separated_project_.organ(input.muscles[i].name).color;
+    colors.push_back(color ? QColor((*color)[0], (*color)[1], (*color)[2]) : QColor(200, 80, 80));
   }
   results_(results);
   applied_ = outcome;

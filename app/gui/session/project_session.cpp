@@ -247,10 +247,11 @@ void ProjectSession::applyProject(const Project& project) {
   for (const Organ& organ : project.organs)
     if (QFileInfo::exists(QString::fromStdString(organ.template_path)) &&
         window_->openMesh(QString::fromStdString(organ.template_path),
-                          QString::fromStdString(organ.name))) {
-      ViewerScene* scene = window_->scene();
-      scene->setMeshColor(scene->meshCount() - 1,
-                          QColor(organ.color[0], organ.color[1], organ.color[2]));
+                          QString::fromStdString(organ.name)) &&
+        organ.color) {
+      const std::array<std::uint8_t, 3>& rgb = *organ.color;
+      window_->scene()->setMeshColor(window_->scene()->meshCount() - 1,
+                                     QColor(rgb[0], rgb[1], rgb[2]));
     }
   for (const Bone& bone : project.bones) {
     marking_->openBoneMesh(QString::fromStdString(bone.mesh), QString::fromStdString(bone.name));
