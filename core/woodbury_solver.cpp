@@ -53,26 +53,21 @@ void add_gram_upper(const Eigen::Ref<const RowMajorMatrixXd>& a, double alpha,
   const Eigen::Index blocks = std::max<Eigen::Index>(
       1, std::min<Eigen::Index>(tbb::this_task_arena::max_concurrency(), a.rows() / 256));
   const Eigen::Index height = (a.rows() + blocks - 1) / blocks;
-  std::vector<Eigen::MatrixXd> partial(static_cast<std::size_t>(blocks - 1));
+  std::vector<Eigen::MatrixXd> partial(static_cast<std::size_t>(blocks - 1),
+                                       Eigen::MatrixXd::Zero(k, k));
   const SingleThreadedBlas single_threaded_blas;
   tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
     const Eigen::Index first = b * height, rows = std::min(height, a.rows() - first);
-    Eigen::MatrixXd& out = b == 0 ? c : partial[b - 1];
-    if (b > 0) out = Eigen::MatrixXd::Zero(k, k);
     if (rows <= 0) return;
+    Eigen::MatrixXd& out = b == 0 ? c : partial[b - 1];
     const int n = static_cast<int>(k), depth = static_cast<int>(rows);
     const int lda = std::max(1, static_cast<int>(a.outerStride()));
     const int ldc = static_cast<int>(out.outerStride());
-    const double beta = b == 0 ? 1.0 : 0.0;
-    dsyrk_("U", "N", &n, &depth, &alpha, a.data() + first * a.outerStride(), &lda, &beta,
+    const double one = 1.0;
+    dsyrk_("U", "N", &n, &depth, &alpha, a.data() + first * a.outerStride(), &lda, &one,
            out.data(), &ldc);
   });
   for (const Eigen::MatrixXd& p : partial) c.triangularView<Eigen::Upper>() += p;
-}
-
-// The mean of every column of g as a row, as a product (a streaming pass over row-major g).
-Eigen::RowVectorXd column_means(const Eigen::Ref<const RowMajorMatrixXd>& g) {
-  return (g.transpose() * Eigen::VectorXd::Constant(g.rows(), 1.0 / g.rows())).transpose();
 }
 
 // y += op(A) x with op(A) = A or A^T: a pass over a Z of often a gigabyte, memory-bound, so
@@ -86,12 +81,18 @@ void add_product(const Eigen::Ref<const Eigen::MatrixXd>& a, bool transposed,
          y.data(), &one_step);
 }
 
-// The sum of every column of row-major g (a threaded pass).
-Eigen::VectorXd column_sums(const RowMajorMatrixXd& g) {
+// The sum of every column of row-major g: one threaded pass (to BLAS, g is the column-major
+// g^T).
+Eigen::VectorXd column_sums(const Eigen::Ref<const RowMajorMatrixXd>& g) {
   Eigen::VectorXd sums = Eigen::VectorXd::Zero(g.cols());
-  const Eigen::Map<const Eigen::MatrixXd> transposed(g.data(), g.cols(), g.rows());
+  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> transposed(
+      g.data(), g.cols(), g.rows(), Eigen::OuterStride<>(g.outerStride()));
   add_product(transposed, false, Eigen::VectorXd::Ones(g.rows()), sums);
   return sums;
+}
+
+Eigen::RowVectorXd column_means(const Eigen::Ref<const RowMajorMatrixXd>& g) {
+  return column_sums(g).transpose() / static_cast<double>(g.rows());
 }
 
 // Whether the graph of the off-diagonal entries connects all rows (else L has more than 6
