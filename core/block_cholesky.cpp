@@ -96,6 +96,13 @@ void invert_supernodes(const cholmod_factor& l) {
   });
 }
 
+// From this many columns on, an inverted supernode's triangle L1^-1 is applied in place by
+// dtrmm (half the flops of the product with its zero-padded square, no copy of z1), and only
+// L2 L1^-1 by dgemm. Below it dtrmm is slower than the product. Measured on the 35k-tet
+// Laplacian, 600 right-hand sides (an AMD EPYC Zen 3, AVX2 kernels), where supernodes of 16 or
+// more columns hold 89 % of the factor: the sweeps 7-12 % faster than with every square in dgemm.
+constexpr int kInPlaceTriangleColumns = 16;
+
 // L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
 // `stride`, rows in the factor's permuted order), the supernodes as `kernels` says. In BLAS
 // terms the right-hand sides are X^T (columns x n, leading dimension `stride`), so L1^-1 y1
@@ -111,7 +118,12 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
     scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(n.nsrow) * columns));
     double* x1 = row(n.first);
     double* below = scratch.data();  // L2 z1, row by row
-    if (inverted) {                  // [z1; L2 z1] = S y1, z1 copied back
+    if (inverted && n.nscol >= kInPlaceTriangleColumns) {  // L2 z1 = (L2 L1^-1) y1, then z1 in place
+      if (n.below > 0)
+        dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, x1, &stride, n.block + n.nscol,
+               &n.nsrow, &zero, below, &columns);
+      dtrmm_("R", "L", "T", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
+    } else if (inverted) {  // [z1; L2 z1] = S y1, z1 copied back
       dgemm_("N", "T", &columns, &n.nsrow, &n.nscol, &one, x1, &stride, n.block, &n.nsrow, &zero,
              below, &columns);
       for (int i = 0; i < n.nscol; ++i)
@@ -133,6 +145,16 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
     const Supernode n = supernode(l, s);
     double* x1 = row(n.first);
     double* e = scratch.data();
+    if (inverted && n.nscol >= kInPlaceTriangleColumns) {  // x1 = L1^-T z1 in place, then -= S2^T x2
+      dtrmm_("R", "L", "N", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
+      if (n.below > 0) {
+        for (int i = 0; i < n.below; ++i)
+          std::copy_n(row(n.rows_below[i]), columns, e + std::size_t(i) * columns);
+        dgemm_("N", "N", &columns, &n.nscol, &n.below, &minus_one, e, &columns,
+               n.block + n.nscol, &n.nsrow, &one, x1, &stride);
+      }
+      continue;
+    }
     if (inverted) {  // x1 = S^T [z1; -x2]
       for (int i = 0; i < n.nscol; ++i)
         std::copy_n(row(n.first + i), columns, e + std::size_t(i) * columns);
