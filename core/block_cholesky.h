@@ -21,7 +21,8 @@ class BlockCholesky {
  public:
   // How each supernode's triangle enters the solves. `triangular`: triangular solves with it,
   // nothing done after the factorization. `inverted`: the triangles are inverted once after
-  // each factorization, and every step of the sweeps is one matrix product; that pays for a
+  // each factorization, and every step of the sweeps is matrix products (the inverted triangle
+  // applied in place by dtrmm from 16 columns on, the small ones in one dgemm); that pays for a
   // factor that serves thousands of right-hand sides (the Woodbury solver's Laplacian: the
   // sweeps 25-30 % faster at 600 columns), not for one that serves a few hundred and is then
   // refactorized (the fit's K: the inversion cost ~0.1 s per factorization and saved nothing).

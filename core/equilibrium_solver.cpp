@@ -135,6 +135,9 @@ EquilibriumResult EquilibriumSolver::solve(const Eigen::VectorXd& s,
   // After an indefinite exact Hessian, wait for the residual to drop tenfold before trying the
   // exact one again: each refused factorization costs nearly a full one.
   double exact_below = settings_.exact_hessian_below * result.force_scale;
+  const double chord_below = settings_.reuse_factorization_below * result.force_scale;
+  bool factor_is_exact_hessian = false;  // of an earlier iterate of this solve
+  double previous_residual = std::numeric_limits<double>::infinity();
   while (true) {
     if (!std::isfinite(energy) || !std::isfinite(result.residual)) {
       result.reason = "the energy or the forces are not finite";
@@ -152,9 +155,14 @@ EquilibriumResult EquilibriumSolver::solve(const Eigen::VectorXd& s,
       return result;
     }
     ++result.iterations;
+    const bool chord = factor_is_exact_hessian && result.residual <= chord_below &&
+                       result.residual <= 0.1 * previous_residual;
+    previous_residual = result.residual;
     HessianKind kind = result.residual > exact_below ? HessianKind::projected : HessianKind::exact;
     Eigen::VectorXd step;
-    while (true) {
+    // The earlier exact Hessian is positive definite: its step descends.
+    if (chord) step = -cholesky_.solve(g);
+    while (!chord) {
       assemble_system(x, s, kind);
       if (factorize()) {
         step = -cholesky_.solve(g);
@@ -170,7 +178,12 @@ EquilibriumResult EquilibriumSolver::solve(const Eigen::VectorXd& s,
       exact_below = std::min(exact_below, 0.1 * result.residual);
       kind = HessianKind::projected;
     }
-    if (kind == HessianKind::projected) ++result.projected_iterations;
+    if (chord) {
+      ++result.chord_iterations;
+    } else {
+      factor_is_exact_hessian = kind == HessianKind::exact;
+      if (kind == HessianKind::projected) ++result.projected_iterations;
+    }
     const double slope = g.dot(step);
     double eta = 1.0;
     bool accepted = false;
@@ -195,6 +208,10 @@ EquilibriumResult EquilibriumSolver::solve(const Eigen::VectorXd& s,
     }
     result.energy = energy;
     result.residual = max_abs(g);
+    if (!accepted && chord) {  // the earlier Hessian misleads here: take a fresh one
+      factor_is_exact_hessian = false;
+      continue;
+    }
     if (!accepted) {
       result.reason =
           "the line search found no admissible step that lowers the energy "

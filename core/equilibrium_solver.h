@@ -22,6 +22,12 @@ struct EquilibriumSettings {
   double relative_tolerance = 1e-10;
   // Use the exact Hessian once the relative residual is below this.
   double exact_hessian_below = 1e-2;
+  // Below this relative residual a Newton step reuses the factorization of the last exact
+  // Hessian of the same solve (a chord step: no assembly, no factorization) for as long as each
+  // step still shrinks the forces tenfold. So close to the solution the Hessian barely changes
+  // between iterates and the chord steps converge nearly as fast as Newton's, while the
+  // factorization is most of a Newton step's cost. 0 turns them off.
+  double reuse_factorization_below = 1e-6;
   int max_iterations = 100;
   int max_step_halvings = 40;
 };
@@ -29,8 +35,10 @@ struct EquilibriumSettings {
 struct EquilibriumResult {
   Eigen::VectorXd x;  // the last accepted shape (the equilibrium when converged)
   bool converged = false;
-  int iterations = 0;  // Newton iterations: one factorization each, plus the rejected ones
+  // Newton iterations: one factorization each (plus the rejected ones), but the chord ones.
+  int iterations = 0;
   int projected_iterations = 0;     // of which with projected Hessians
+  int chord_iterations = 0;         // of which with an earlier exact Hessian's factorization
   int rejected_exact_hessians = 0;  // exact Hessians that were not positive definite
   double residual = std::numeric_limits<double>::infinity();  // max |gradient|, free coordinates
   double force_scale = 0.0;                                   // E * size^2

@@ -157,6 +157,25 @@ TEST(EquilibriumSolver, WarmStartOfAnAttachedObjectAgreesWithAColdStart) {
   EXPECT_LT((warm.x - cold.x).cwiseAbs().maxCoeff(), 1e-8 * model.size());
 }
 
+TEST(EquilibriumSolver, ChordStepsNearTheSolutionReachTheSameEquilibriumWithFewerFactorizations) {
+  const Mesh mesh = test_mesh();
+  const ElasticModel model(mesh.vertices, mesh.tets, kMaterial);
+  const Eigen::VectorXd s = test::smooth_plastic_strains(mesh, 0.3);
+  EquilibriumSettings newton;
+  newton.reuse_factorization_below = 0.0;
+  EquilibriumSolver with_chords(model, {}, three_two_one_pinned_coordinates(mesh.vertices));
+  EquilibriumSolver newton_only(model, {}, three_two_one_pinned_coordinates(mesh.vertices), newton);
+  const EquilibriumResult chords = with_chords.solve(s, model.rest_positions());
+  const EquilibriumResult plain = newton_only.solve(s, model.rest_positions());
+  ASSERT_TRUE(chords.converged) << chords.reason;
+  ASSERT_TRUE(plain.converged) << plain.reason;
+  EXPECT_EQ(plain.chord_iterations, 0);
+  EXPECT_GT(chords.chord_iterations, 0);
+  EXPECT_LT(chords.iterations - chords.chord_iterations, plain.iterations);
+  EXPECT_LE(chords.relative_residual(), 1e-10);
+  EXPECT_LT((chords.x - plain.x).cwiseAbs().maxCoeff(), 1e-8 * model.size());
+}
+
 TEST(EquilibriumSolver, LargePlasticStrainFromTheTemplateConverges) {
   const Mesh mesh = test_mesh();
   const ElasticModel model(mesh.vertices, mesh.tets, kMaterial);
