@@ -110,6 +110,9 @@ constexpr int kInPlaceTriangleColumns = 16;
 void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, double* x,
                       int columns, int stride, std::vector<double>& scratch) {
   const bool inverted = kernels == BlockCholesky::Kernels::inverted;
+  const auto in_place = [&](const Supernode& n) {
+    return inverted && n.nscol >= kInPlaceTriangleColumns;
+  };
   const int supernodes = static_cast<int>(l.nsuper);
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   const auto row = [&](int i) { return x + std::size_t(i) * stride; };
@@ -118,7 +121,7 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
     scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(n.nsrow) * columns));
     double* x1 = row(n.first);
     double* below = scratch.data();  // L2 z1, row by row
-    if (inverted && n.nscol >= kInPlaceTriangleColumns) {  // L2 z1 = (L2 L1^-1) y1, then z1 in place
+    if (in_place(n)) {  // L2 z1 = (L2 L1^-1) y1, then z1 in place
       if (n.below > 0)
         dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, x1, &stride, n.block + n.nscol,
                &n.nsrow, &zero, below, &columns);
@@ -145,7 +148,7 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
     const Supernode n = supernode(l, s);
     double* x1 = row(n.first);
     double* e = scratch.data();
-    if (inverted && n.nscol >= kInPlaceTriangleColumns) {  // x1 = L1^-T z1 in place, then -= S2^T x2
+    if (in_place(n)) {  // x1 = L1^-T z1 in place, then x1 -= (L2 L1^-1)^T x2
       dtrmm_("R", "L", "N", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
       if (n.below > 0) {
         for (int i = 0; i < n.below; ++i)

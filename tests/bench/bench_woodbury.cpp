@@ -4,8 +4,9 @@
 //   bench_woodbury [cells_per_axis=18] [runs=3] [full_cg_rows=600] [cg_cap=20000] [rows...]
 // A box of cells_per_axis^3 cells x 6 tets (18 -> 34992 tets, 6m = 209952). CG's time is its
 // median time per iteration times its iterations to a relative residual of 1e-6; CG runs to
-// the end once, for full_cg_rows marker rows (its iteration count is used for every row count;
-// ~5 700 iterations, ~6 minutes, at 600 rows: full_cg_rows=0 skips it).
+// the end for the row counts in full_cg_rows (comma-separated; 0 for none), and only those get
+// a speed-up: the iterations differ with the rows (~8 900, 5 700 and 3 500 at 300, 600 and
+// 1 300 rows; 5-15 minutes each on two cores).
 // Marker row counts: 300 600 1300 unless given.
 #include "core/box_tet_mesh.h"
 #include "core/conjugate_gradient.h"
@@ -21,6 +22,9 @@
 #include <cstdlib>
 #include <ctime>
 #include <functional>
+#include <set>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -46,7 +50,10 @@ int main(int argc, char** argv) {
   pf::restart_with_openblas_kernels_for_this_cpu(argv);
   const int cells = argc > 1 ? std::atoi(argv[1]) : 18;
   const int runs = argc > 2 ? std::atoi(argv[2]) : 3;
-  const int full_cg_rows = argc > 3 ? std::atoi(argv[3]) : 600;
+  std::set<int> full_cg_rows;
+  std::istringstream cg_rows(argc > 3 ? argv[3] : "600");
+  for (std::string item; std::getline(cg_rows, item, ',');)
+    full_cg_rows.insert(std::atoi(item.c_str()));
   const int cg_cap = argc > 4 ? std::atoi(argv[4]) : 20000;
   std::vector<int> row_counts;
   for (int i = 5; i < argc; ++i) row_counts.push_back(std::atoi(argv[i]));
@@ -68,11 +75,11 @@ int main(int argc, char** argv) {
 
   pf::WoodburySolver solver(scalar);
   const Eigen::VectorXd h = pf::test::gaussian_matrix(6 * m, 1, 1);
-  int cg_iterations = -1;
   struct Row {
     int rows;
-    double prepare, solve, total, cpu, residual, cg_iteration, cg_iteration_cpu, cg_total;
+    double prepare, solve, total, cpu, residual, cg_iteration, cg_iteration_cpu;
     int refinements;
+    int cg_iterations = -1;  // to 1e-6; -1 when CG was not run to the end
   };
   std::vector<Row> table;
   for (const int rows : row_counts) {
@@ -97,7 +104,8 @@ int main(int argc, char** argv) {
       per_iteration.push_back(probe.seconds / probe.iterations);
       per_iteration_cpu.push_back(cpu / probe.iterations);
     }
-    if (rows == full_cg_rows) {
+    int cg_iterations = -1;
+    if (full_cg_rows.count(rows)) {
       const pf::ConjugateGradientResult cg = pf::conjugate_gradient(apply, h, 1e-6, cg_cap);
       cg_iterations = cg.iterations;
       std::printf(
@@ -109,7 +117,7 @@ int main(int argc, char** argv) {
     const double prepare = median(prepare_times), solve = median(solve_times);
     table.push_back({rows, prepare, solve, prepare + solve, median(cpu_times),
                      solution.relative_residual, median(per_iteration), median(per_iteration_cpu),
-                     0.0, solution.refinement_steps});
+                     solution.refinement_steps, cg_iterations});
     std::printf(
         "rows %d: prepare %.3f s, solve %.3f s (wall), %.3f s CPU, residual %.2g after "
         "%d refinements\n",
@@ -118,17 +126,25 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
-  std::printf("\n6m = %ld, medians of %d runs; CG time = s/iteration x %d iterations%s\n",
-              static_cast<long>(6 * m), runs, cg_iterations,
-              cg_iterations >= cg_cap ? " (cap: a lower bound)" : "");
-  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s %9s\n", "rows", "prepare s", "solve s",
-              "wall s", "CPU s", "residual", "CG s/it", "CG CPU/it", "CG s", "speed-up");
-  if (cg_iterations < 0) std::printf("(no full CG run: CG s and speed-up need full_cg_rows)\n");
-  for (Row& row : table) {
-    row.cg_total = row.cg_iteration * std::max(cg_iterations, 0);
-    std::printf("%6d %10.3f %10.3f %10.3f %10.3f %10.2g %10.4f %10.4f %10.1f %8.0fx\n", row.rows,
-                row.prepare, row.solve, row.total, row.cpu, row.residual, row.cg_iteration,
-                row.cg_iteration_cpu, row.cg_total, row.cg_total / row.total);
+  std::printf("\n6m = %ld, medians of %d runs; CG time = s/iteration x its iterations to 1e-6\n",
+              static_cast<long>(6 * m), runs);
+  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %8s %10s %9s\n", "rows", "prepare s",
+              "solve s", "wall s", "CPU s", "residual", "CG s/it", "CG CPU/it", "CG its", "CG s",
+              "speed-up");
+  for (const Row& row : table) {
+    std::printf("%6d %10.3f %10.3f %10.3f %10.3f %10.2g %10.4f %10.4f", row.rows, row.prepare,
+                row.solve, row.total, row.cpu, row.residual, row.cg_iteration,
+                row.cg_iteration_cpu);
+    if (row.cg_iterations < 0) {
+      std::printf(" %8s %10s %9s\n", "-", "-", "-");
+      continue;
+    }
+    const double cg_total = row.cg_iteration * row.cg_iterations;
+    std::printf(" %8d%s %10.1f %8.0fx\n", row.cg_iterations,
+                row.cg_iterations >= cg_cap ? "+" : " ", cg_total, cg_total / row.total);
   }
+  const auto capped = [&](const Row& r) { return r.cg_iterations >= cg_cap; };
+  if (std::any_of(table.begin(), table.end(), capped))
+    std::printf("+ CG reached its cap of %d iterations: a lower bound\n", cg_cap);
   return 0;
 }
