@@ -100,7 +100,8 @@ void invert_supernodes(const cholmod_factor& l) {
 // dtrmm (half the flops of the product with its zero-padded square, no copy of z1), and only
 // L2 L1^-1 by dgemm. Below it dtrmm is slower than the product. Measured on the 35k-tet
 // Laplacian, 600 right-hand sides (an AMD EPYC Zen 3, AVX2 kernels), where supernodes of 16 or
-// more columns hold 89 % of the factor: the sweeps 7-12 % faster than with every square in dgemm.
+// more columns hold 89 % of the factor: a solve 0.33 -> 0.26 s against every square in dgemm
+// (thresholds 8 and 16 best of 8-128).
 constexpr int kInPlaceTriangleColumns = 16;
 
 // L L^T x = y in place for `columns` right-hand sides held row-major in x (row stride
