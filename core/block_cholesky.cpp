@@ -117,15 +117,27 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
   const int supernodes = static_cast<int>(l.nsuper);
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   const auto row = [&](int i) { return x + std::size_t(i) * stride; };
+  // The below-rows' block B of a supernode (L2, or L2 L1^-1 when inverted) against its
+  // right-hand-side rows x1: below := B x1 (forward), x1 -= B^T x2 through `e` (backward).
+  const auto multiply_below = [&](const Supernode& n, double* below) {
+    if (n.below > 0)
+      dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, row(n.first), &stride,
+             n.block + n.nscol, &n.nsrow, &zero, below, &columns);
+  };
+  const auto subtract_transposed_below = [&](const Supernode& n, double* e) {
+    if (n.below == 0) return;
+    for (int i = 0; i < n.below; ++i)
+      std::copy_n(row(n.rows_below[i]), columns, e + std::size_t(i) * columns);
+    dgemm_("N", "N", &columns, &n.nscol, &n.below, &minus_one, e, &columns, n.block + n.nscol,
+           &n.nsrow, &one, row(n.first), &stride);
+  };
   for (int s = 0; s < supernodes; ++s) {  // L z = y
     const Supernode n = supernode(l, s);
     scratch.resize(std::max<std::size_t>(scratch.size(), std::size_t(n.nsrow) * columns));
     double* x1 = row(n.first);
     double* below = scratch.data();  // L2 z1, row by row
     if (in_place(n)) {  // L2 z1 = (L2 L1^-1) y1, then z1 in place
-      if (n.below > 0)
-        dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, x1, &stride, n.block + n.nscol,
-               &n.nsrow, &zero, below, &columns);
+      multiply_below(n, below);
       dtrmm_("R", "L", "T", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
     } else if (inverted) {  // [z1; L2 z1] = S y1, z1 copied back
       dgemm_("N", "T", &columns, &n.nsrow, &n.nscol, &one, x1, &stride, n.block, &n.nsrow, &zero,
@@ -135,9 +147,7 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
       below += std::size_t(n.nscol) * columns;
     } else {
       dtrsm_("R", "L", "T", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
-      if (n.below > 0)
-        dgemm_("N", "T", &columns, &n.below, &n.nscol, &one, x1, &stride, n.block + n.nscol,
-               &n.nsrow, &zero, below, &columns);
+      multiply_below(n, below);
     }
     for (int i = 0; i < n.below; ++i) {
       double* target = row(n.rows_below[i]);
@@ -151,12 +161,7 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
     double* e = scratch.data();
     if (in_place(n)) {  // x1 = L1^-T z1 in place, then x1 -= (L2 L1^-1)^T x2
       dtrmm_("R", "L", "N", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
-      if (n.below > 0) {
-        for (int i = 0; i < n.below; ++i)
-          std::copy_n(row(n.rows_below[i]), columns, e + std::size_t(i) * columns);
-        dgemm_("N", "N", &columns, &n.nscol, &n.below, &minus_one, e, &columns,
-               n.block + n.nscol, &n.nsrow, &one, x1, &stride);
-      }
+      subtract_transposed_below(n, e);
       continue;
     }
     if (inverted) {  // x1 = S^T [z1; -x2]
@@ -171,12 +176,7 @@ void supernodal_solve(const cholmod_factor& l, BlockCholesky::Kernels kernels, d
              x1, &stride);
       continue;
     }
-    if (n.below > 0) {  // z1 -= L2^T x2, then x1 = L1^-T z1
-      for (int i = 0; i < n.below; ++i)
-        std::copy_n(row(n.rows_below[i]), columns, e + std::size_t(i) * columns);
-      dgemm_("N", "N", &columns, &n.nscol, &n.below, &minus_one, e, &columns, n.block + n.nscol,
-             &n.nsrow, &one, x1, &stride);
-    }
+    subtract_transposed_below(n, e);  // z1 -= L2^T x2, then x1 = L1^-T z1
     dtrsm_("R", "L", "N", "N", &columns, &n.nscol, &one, n.block, &n.nsrow, x1, &stride);
   }
 }
