@@ -34,8 +34,8 @@ if(PLASTICFIT_SANITIZE OR PLASTICFIT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where tests find the real data shipped beside the project (../shared/data).
-set(PLASTICFIT_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real scans and files for tests")
+# The real scans and files the tests, fuzz seeds and benchmarks read (tests/data/NOTICE.md).
+set(PLASTICFIT_TEST_DATA "${PROJECT_SOURCE_DIR}/tests/data")
 
 include(GNUInstallDirs)
 

@@ -4,7 +4,7 @@
 # and GDCM are not instrumented and run in a child process (io/isolated_read.h): they are fuzzed
 # as black boxes whose crashes must come back as FileErrors.
 #
-# Seeds: corpus/<target>/ (small files from ../shared/data and the tests). `ctest -L fuzz` runs
+# Seeds: corpus/<target>/ (small files from tests/data and the tests). `ctest -L fuzz` runs
 # every target for PLASTICFIT_FUZZ_SECONDS from its seeds; by hand, e.g.
 #   build/sanitize/fuzz/fuzz_obj -max_total_time=600 /tmp/obj-corpus fuzz/corpus/fuzz_obj
 # or, for a campaign over several targets with CI's flags: fuzz/run_campaign.sh.

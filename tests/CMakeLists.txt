@@ -2,8 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # pf_add_gtest(NAME SOURCES a.cpp b.cpp LIBS pf_core ...): one GoogleTest executable whose test
-# cases ctest runs one by one. Tests read the real data of ../shared/data through
-# PLASTICFIT_SHARED_DATA and write artefacts under PLASTICFIT_TEST_OUTPUT.
+# cases ctest runs one by one. Tests read the real data of tests/data through
+# PLASTICFIT_TEST_DATA and write artefacts under PLASTICFIT_TEST_OUTPUT.
 set(PLASTICFIT_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output")
 file(MAKE_DIRECTORY "${PLASTICFIT_TEST_OUTPUT}")
 function(pf_add_gtest name)
@@ -11,7 +11,7 @@ function(pf_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS} pf_warnings)
   target_compile_definitions(${name} PRIVATE
-    PLASTICFIT_SHARED_DATA="${PLASTICFIT_SHARED_DATA}"
+    PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}"
     PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")

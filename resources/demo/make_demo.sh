@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Remakes the demo's brain template from the MNI152 grey + white matter maps, placed over the demo
-# subject's brain (centroid and volume of its skull-strip mask), and the brain fit case
+# subject's brain (centroid and volume of its skull-strip mask), both in tests/data (see
+# tests/data/NOTICE.md), and the brain fit case
 # (brain_case/: that template and ICP markers on the subject's skull-strip mask, no
 # attachments). Needs a built plasticfit-cli.
 # Usage: resources/demo/make_demo.sh [path/to/plasticfit-cli]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 cli=${1:-$here/../../build/release/app/cli/plasticfit-cli}
-data=$here/../../../shared/data/volumes
+data=$here/../../tests/data/volumes
 # The maps are 0-255 probabilities: their sum above 0.2 x 255 is the brain.
 "$cli" surface "$data/mni152/mni_icbm152_gm_tal_nlin_sym_09a_converted.nii.gz" \
   "$data/mni152/mni_icbm152_wm_tal_nlin_sym_09a_converted.nii.gz" \

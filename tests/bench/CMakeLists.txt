@@ -13,4 +13,5 @@ target_link_libraries(bench_unattached PRIVATE pf_core pf_test_support pf_warnin
 add_executable(bench_brain_case bench_brain_case.cpp)
 target_link_libraries(bench_brain_case PRIVATE pf_core pf_io_volume pf_io_mesh pf_io_markers
   pf_warnings)
-target_compile_definitions(bench_brain_case PRIVATE PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bench_brain_case PRIVATE PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}")

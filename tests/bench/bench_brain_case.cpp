@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
   for (const pf::MarkerPoint& point : pf::read_point_csv(folder + "/icp.csv"))
     icp.push_back(point.position);
   const pf::BinaryMask organ = pf::fill_cavities(pf::largest_component(pf::threshold_above(
-      pf::read_volume(source +
-                      "/../shared/data/volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz"),
+      pf::read_volume(std::string(PLASTICFIT_TEST_DATA) +
+                      "/volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz"),
       0.0f)));
   std::printf("brain case: %ld template vertices, %zu ICP markers; mask %ld voxels (%.1f ml)\n",
               static_cast<long>(template_surface.vertices.rows()), icp.size(), organ.count(),

@@ -26,7 +26,7 @@ const std::string kSkullStrip = "volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.ni
 
 pf::BinaryMask subject_brain() {
   return pf::fill_cavities(pf::largest_component(
-      pf::threshold_above(pf::read_volume(pf::test::shared_data(kSkullStrip)), 0.0f)));
+      pf::threshold_above(pf::read_volume(pf::test::test_data(kSkullStrip)), 0.0f)));
 }
 
 std::vector<Eigen::Vector3d> icp_targets() {
@@ -42,7 +42,7 @@ TEST(BrainCase, IsWhatMakeDemoMakes) {
                                 "/resources/demo/brain_template.obj"));
   const std::string icp = (pf::test::fresh_folder("sample") / "icp.csv").string();
   const pf::test::CliRun run =
-      pf::test::run_cli({"sample-boundary", pf::test::shared_data(kSkullStrip), "-n", "300",
+      pf::test::run_cli({"sample-boundary", pf::test::test_data(kSkullStrip), "-n", "300",
                          "--slices", "8", "-o", icp});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(pf::test::read_text(icp), pf::test::read_text(kCase + "/icp.csv"));

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using pf::test::CliRun;
 using pf::test::run_cli;
-using pf::test::shared_data;
+using pf::test::test_data;
 
 nlohmann::json info(const std::vector<std::string>& args) {
   const CliRun run = run_cli(args);
@@ -41,7 +41,7 @@ void expect_error_naming(const CliRun& run, const std::string& path, const std::
 
 // anatomical.nii: sform diag(-2, 2, 2) + (32, -40, -16) in RAS; raw word at (32, 40, 24) = 2971.
 TEST(InfoCommand, NiftiGeometryAndVoxel) {
-  const std::string path = shared_data("volumes/orientation/anatomical.nii");
+  const std::string path = test_data("volumes/orientation/anatomical.nii");
   const nlohmann::json json = info({"info", path, "--voxel", "32", "40", "24"});
   EXPECT_EQ(json["file"], path);
   EXPECT_EQ(json["size"], nlohmann::json({33, 41, 25}));
@@ -60,9 +60,7 @@ TEST(InfoCommand, NiftiGeometryAndVoxel) {
 }
 
 TEST(InfoCommand, LsaOrientedNifti) {
-  const nlohmann::json json =
-      info({"info", shared_data("volumes/kmeans-t1/KmeansTest_T1UCharRaw.nii.gz"), "--voxel", "42",
-            "64", "15"});
+  const nlohmann::json json = info({"info", pf::test::demo_scan(), "--voxel", "42", "64", "15"});
   expect_vector(json["lps"], {84, 209, 128}, 1e-4);
   expect_vector(json["spacing"], {2, 2, 3}, 1e-6);
 }
@@ -70,7 +68,7 @@ TEST(InfoCommand, LsaOrientedNifti) {
 // First slice exact (IPP of brain_001); the uneven gaps are reported.
 TEST(InfoCommand, UnevenDicomSeries) {
   const nlohmann::json json =
-      info({"info", shared_data("dicom/brain-series"), "--voxel", "0", "0", "0"});
+      info({"info", test_data("dicom/brain-series"), "--voxel", "0", "0", "0"});
   EXPECT_EQ(json["size"], nlohmann::json({256, 256, 20}));
   expect_vector(json["lps"], {-110.5, -78.3063, -72.7575}, 1e-9);
   ASSERT_EQ(json["warnings"].size(), 1u);
@@ -80,7 +78,7 @@ TEST(InfoCommand, UnevenDicomSeries) {
 // MR_small: IPP -83.9063\-91.2\6.6406, identity orientation, 0.3125 mm pixels.
 TEST(InfoCommand, SingleDicomFile) {
   const nlohmann::json json =
-      info({"info", shared_data("dicom/single/MR_small.dcm"), "--voxel", "10", "20", "0"});
+      info({"info", test_data("dicom/single/MR_small.dcm"), "--voxel", "10", "20", "0"});
   expect_vector(json["lps"], {-83.9063 + 3.125, -91.2 + 6.25, 6.6406}, 1e-4);
   EXPECT_TRUE(json["value"].is_number());
 }
@@ -88,8 +86,8 @@ TEST(InfoCommand, SingleDicomFile) {
 fs::path mixed_folder() {
   const fs::path folder = pf::test::fresh_folder("mixed_series");
   for (const char* name : {"brain_002.dcm", "brain_003.dcm", "brain_004.dcm"})
-    fs::copy_file(shared_data("dicom/brain-series/") + name, folder / name);
-  fs::copy_file(shared_data("dicom/single/CT_small.dcm"), folder / "ct.dcm");
+    fs::copy_file(test_data("dicom/brain-series/") + name, folder / name);
+  fs::copy_file(test_data("dicom/single/CT_small.dcm"), folder / "ct.dcm");
   return folder;
 }
 
@@ -106,17 +104,17 @@ TEST(InfoCommand, SeveralSeriesNeedAChoice) {
 }
 
 TEST(InfoCommand, MissingFile) {
-  const std::string path = shared_data("volumes/no_such_scan.nii.gz");
+  const std::string path = test_data("volumes/no_such_scan.nii.gz");
   expect_error_naming(run_cli({"info", path}), path, "no such file");
 }
 
 TEST(InfoCommand, TruncatedDicom) {
-  const std::string path = shared_data("dicom/single/MR_truncated.dcm");
+  const std::string path = test_data("dicom/single/MR_truncated.dcm");
   expect_error_naming(run_cli({"info", path}), path, "truncated");
 }
 
 TEST(InfoCommand, VoxelOutsideTheVolume) {
-  const std::string path = shared_data("volumes/orientation/anatomical.nii");
+  const std::string path = test_data("volumes/orientation/anatomical.nii");
   expect_error_naming(run_cli({"info", path, "--voxel", "33", "0", "0"}), path, "outside");
 }
 

@@ -19,12 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using pf::test::CliRun;
 using pf::test::run_cli;
-using pf::test::shared_data;
+using pf::test::test_data;
 
 // A small real T1 (33 x 41 x 25 voxels of 2 mm, L,A,S) whose grid the label maps take.
-std::string scan() { return shared_data("volumes/orientation/anatomical.nii"); }
+std::string scan() { return test_data("volumes/orientation/anatomical.nii"); }
 std::string skull_strip() {
-  return shared_data("volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz");
+  return test_data("volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz");
 }
 
 // A sphere of radius 15 mm around the scan's centre voxel, moved by `shift` mm.

@@ -65,7 +65,7 @@ TEST(DemoTemplate, TetGenMeshesItKeepingTheSurface) {
 TEST(DemoTemplate, LiesOverTheSubjectsBrainInTheDemoScan) {
   const pf::Mesh mesh = pf::read_mesh(demo_dir + "brain_template.obj");
   const pf::Volume scan = pf::read_volume(demo_dir + "scan.nii.gz");
-  const pf::Volume brain = pf::read_volume(std::string(PLASTICFIT_SHARED_DATA) +
+  const pf::Volume brain = pf::read_volume(std::string(PLASTICFIT_TEST_DATA) +
                                            "/volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz");
   ASSERT_TRUE(brain.voxel_to_lps.isApprox(scan.voxel_to_lps, 1e-9)) << "same subject, same grid";
 

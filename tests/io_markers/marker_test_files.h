@@ -20,7 +20,7 @@ inline std::string write_test_file(const std::string& name, const std::string& c
   return write_text(test_folder() / name, contents);
 }
 
-inline std::string slicer_data(const std::string& name) { return shared_data("slicer/" + name); }
+inline std::string slicer_data(const std::string& name) { return test_data("slicer/" + name); }
 
 // Same bits, so -0.0 differs from 0.0 and every last digit counts.
 inline bool bit_identical(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

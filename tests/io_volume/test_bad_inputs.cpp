@@ -20,7 +20,7 @@ void expect_file_error(const std::string& path, const std::string& problem) {
 }
 
 TEST(BadInputs, TruncatedDicom) {
-  expect_file_error(test::shared_data("dicom/single/MR_truncated.dcm"), "truncated");
+  expect_file_error(test::test_data("dicom/single/MR_truncated.dcm"), "truncated");
 }
 
 TEST(BadInputs, TextFile) {
@@ -43,7 +43,7 @@ TEST(BadInputs, EmptyFile) {
 
 TEST(BadInputs, NiftiWithTruncatedVoxels) {
   std::vector<unsigned char> bytes =
-      test::file_bytes(test::shared_data("volumes/orientation/anatomical.nii"));
+      test::file_bytes(test::test_data("volumes/orientation/anatomical.nii"));
   bytes.resize(2000);
   const fs::path path = test::fresh_folder("truncated_nii") / "truncated.nii";
   test::write_bytes(path, bytes);
@@ -52,7 +52,7 @@ TEST(BadInputs, NiftiWithTruncatedVoxels) {
 
 // A .nii.gz cut in half: the header inflates, the rest of the stream ends early.
 TEST(BadInputs, TruncatedGzip) {
-  std::ifstream in(test::shared_data("volumes/orientation/aniso_vox.nii.gz"), std::ios::binary);
+  std::ifstream in(test::test_data("volumes/orientation/aniso_vox.nii.gz"), std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
                                    std::istreambuf_iterator<char>());
   bytes.resize(bytes.size() / 2);
@@ -81,8 +81,8 @@ TEST(BadInputs, FolderWithoutDicom) {
 }
 
 TEST(BadInputs, MissingPath) {
-  expect_file_error(test::shared_data("volumes/does_not_exist.nii.gz"), "no such file");
-  EXPECT_THROW(list_dicom_series(test::shared_data("no_such_folder")), FileError);
+  expect_file_error(test::test_data("volumes/does_not_exist.nii.gz"), "no such file");
+  EXPECT_THROW(list_dicom_series(test::test_data("no_such_folder")), FileError);
 }
 
 }  // namespace

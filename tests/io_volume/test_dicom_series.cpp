@@ -11,7 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBrainFolder = test::shared_data("dicom/brain-series");
+const std::string kBrainFolder = test::test_data("dicom/brain-series");
 const std::string kBrainUid = "0.0.0.0.3.8811.2.20010413115754.12432";
 
 // ImagePositionPatient (0020,0032) of brain_001 ... brain_020, as printed by gdcmdump; all share
@@ -92,8 +92,8 @@ fs::path mixed_folder() {
   const fs::path folder = test::fresh_folder("mixed_series");
   for (const char* name : {"brain_002.dcm", "brain_003.dcm", "brain_004.dcm"})
     fs::copy_file(kBrainFolder + "/" + name, folder / name);
-  fs::copy_file(test::shared_data("dicom/single/CT_small.dcm"), folder / "ct.dcm");
-  fs::copy_file(test::shared_data("dicom/single/MR_small.dcm"), folder / "mr.dcm");
+  fs::copy_file(test::test_data("dicom/single/CT_small.dcm"), folder / "ct.dcm");
+  fs::copy_file(test::test_data("dicom/single/MR_small.dcm"), folder / "mr.dcm");
   return folder;
 }
 

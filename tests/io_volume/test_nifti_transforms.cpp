@@ -45,8 +45,8 @@ class PatchedNifti {
 constexpr std::size_t kDim0 = 40, kDim4 = 48, kQformCode = 252, kSformCode = 254;
 constexpr std::size_t kQoffsetX = 268, kSrowX = 280;
 
-const std::string kAnatomical = test::shared_data("volumes/orientation/anatomical.nii");
-const std::string kAniso = test::shared_data("volumes/orientation/aniso_vox.nii.gz");
+const std::string kAnatomical = test::test_data("volumes/orientation/anatomical.nii");
+const std::string kAniso = test::test_data("volumes/orientation/aniso_vox.nii.gz");
 
 bool any_warning_contains(const Volume& volume, const std::string& text) {
   return std::any_of(volume.warnings.begin(), volume.warnings.end(),

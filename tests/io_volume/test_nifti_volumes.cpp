@@ -14,7 +14,7 @@ namespace {
 using test::VoxelPosition;
 
 struct NiftiCase {
-  const char* file;
+  std::string file;
   std::array<int, 3> size;
   std::array<double, 3> spacing;
   const char* pixel_type;
@@ -34,38 +34,34 @@ const std::vector<VoxelPosition> kMniPositions = {
 
 const std::vector<NiftiCase>& nifti_cases() {
   static const std::vector<NiftiCase> cases = {
-      {"volumes/kmeans-t1/KmeansTest_T1UCharRaw.nii.gz",
-       {128, 128, 62},
-       {2, 2, 3},
-       "int16",
-       kKmeansPositions},
-      {"volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz",
+      {test::demo_scan(), {128, 128, 62}, {2, 2, 3}, "int16", kKmeansPositions},
+      {test::test_data("volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz"),
        {128, 128, 62},
        {2, 2, 3},
        "uint8",
        kKmeansPositions},
-      {"volumes/kmeans-t1/KmeansTest_T1KmeansPrelimSegmentation.nii.gz",
+      {test::test_data("volumes/kmeans-t1/KmeansTest_T1KmeansPrelimSegmentation.nii.gz"),
        {128, 128, 62},
        {2, 2, 3},
        "uint8",
        kKmeansPositions},
-      {"volumes/mni152/mni_icbm152_t1_tal_nlin_sym_09a_converted.nii.gz",
+      {test::test_data("volumes/mni152/mni_icbm152_t1_tal_nlin_sym_09a_converted.nii.gz"),
        {197, 233, 189},
        {1, 1, 1},
        "uint8",
        kMniPositions},
-      {"volumes/mni152/mni_icbm152_gm_tal_nlin_sym_09a_converted.nii.gz",
+      {test::test_data("volumes/mni152/mni_icbm152_gm_tal_nlin_sym_09a_converted.nii.gz"),
        {197, 233, 189},
        {1, 1, 1},
        "uint8",
        kMniPositions},
-      {"volumes/mni152/mni_icbm152_wm_tal_nlin_sym_09a_converted.nii.gz",
+      {test::test_data("volumes/mni152/mni_icbm152_wm_tal_nlin_sym_09a_converted.nii.gz"),
        {197, 233, 189},
        {1, 1, 1},
        "uint8",
        kMniPositions},
       // 33 x 41 x 25, big-endian, L,A,S.
-      {"volumes/orientation/anatomical.nii",
+      {test::test_data("volumes/orientation/anatomical.nii"),
        {33, 41, 25},
        {2, 2, 2},
        "int16",
@@ -76,7 +72,7 @@ const std::vector<NiftiCase>& nifti_cases() {
         {{32, 40, 24}, {32.0, -40.0, 32.0}},
         {{11, 20, 6}, {-10.0, 0.0, -4.0}}}},
       // 58 x 58 x 24, oblique, nearly L,P,S.
-      {"volumes/orientation/aniso_vox.nii.gz",
+      {test::test_data("volumes/orientation/aniso_vox.nii.gz"),
        {58, 58, 24},
        {4, 4, 5},
        "int16",
@@ -94,7 +90,7 @@ class NiftiVolumes : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(NiftiVolumes, VoxelCentresAreWhereTheHeaderPutsThem) {
   const NiftiCase& c = nifti_cases()[GetParam()];
-  const Volume volume = read_volume(test::shared_data(c.file));
+  const Volume volume = read_volume(c.file);
   EXPECT_EQ(volume.size, c.size);
   EXPECT_EQ(volume.voxels.size(), static_cast<std::size_t>(c.size[0]) * c.size[1] * c.size[2]);
   EXPECT_EQ(volume.pixel_type, c.pixel_type);
@@ -107,8 +103,8 @@ TEST_P(NiftiVolumes, VoxelCentresAreWhereTheHeaderPutsThem) {
 // On these well-formed files ITK's own choice of transform must be ours too.
 TEST_P(NiftiVolumes, GeometryMatchesItksOwn) {
   const NiftiCase& c = nifti_cases()[GetParam()];
-  const Volume ours = read_volume(test::shared_data(c.file));
-  const Volume itks = to_volume(itk_io::read_nifti(test::shared_data(c.file)));
+  const Volume ours = read_volume(c.file);
+  const Volume itks = to_volume(itk_io::read_nifti(c.file));
   EXPECT_LT((ours.voxel_to_lps - itks.voxel_to_lps).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_EQ(ours.voxels, itks.voxels);
 }
@@ -120,18 +116,18 @@ INSTANTIATE_TEST_SUITE_P(SharedData, NiftiVolumes,
 // read by the same Python script: checks byte swapping (anatomical.nii is big-endian), gzip and
 // the i-fastest order.
 TEST(NiftiValues, MatchTheRawVoxelWords) {
-  const Volume anatomical = read_volume(test::shared_data("volumes/orientation/anatomical.nii"));
+  const Volume anatomical = read_volume(test::test_data("volumes/orientation/anatomical.nii"));
   EXPECT_FLOAT_EQ(anatomical.at(16, 20, 12), 11881.0f);
   EXPECT_FLOAT_EQ(anatomical.at(32, 40, 24), 2971.0f);
   EXPECT_FLOAT_EQ(anatomical.at(10, 30, 5), 6777.0f);
-  const Volume aniso = read_volume(test::shared_data("volumes/orientation/aniso_vox.nii.gz"));
+  const Volume aniso = read_volume(test::test_data("volumes/orientation/aniso_vox.nii.gz"));
   EXPECT_FLOAT_EQ(aniso.at(29, 29, 12), 900.0f);
   EXPECT_FLOAT_EQ(aniso.at(57, 57, 23), 14.0f);
   EXPECT_FLOAT_EQ(aniso.at(20, 35, 10), 242.0f);
 }
 
 TEST(NiftiValues, SourceNamesTheFile) {
-  const std::string path = test::shared_data("volumes/orientation/anatomical.nii");
+  const std::string path = test::test_data("volumes/orientation/anatomical.nii");
   EXPECT_EQ(read_volume(path).source, path);
 }
 

@@ -42,8 +42,7 @@ Volume oblique_volume(bool fractional) {
 }
 
 TEST(VolumeWriter, RealScanRoundTripsCompressed) {
-  const Volume scan =
-      read_volume(test::shared_data("volumes/kmeans-t1/KmeansTest_T1UCharRaw.nii.gz"));
+  const Volume scan = read_volume(test::demo_scan());
   const std::string path = (test::fresh_folder("scan") / "copy.nii.gz").string();
   write_volume(path, scan);
   const Volume again = read_volume(path);

@@ -7,6 +7,7 @@ target_link_libraries(pf_test_support
   PUBLIC GTest::gtest Eigen3::Eigen pf_io_common PRIVATE pf_warnings)
 target_compile_definitions(pf_test_support PRIVATE
   PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}"
-  PLASTICFIT_SHARED_DATA="${PLASTICFIT_SHARED_DATA}"
+  PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}"
+  PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
 add_dependencies(pf_test_support plasticfit-cli)

@@ -48,8 +48,12 @@ std::string read_text(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::string shared_data(const std::string& relative) {
-  return std::string(PLASTICFIT_SHARED_DATA) + "/" + relative;
+std::string test_data(const std::string& relative) {
+  return std::string(PLASTICFIT_TEST_DATA) + "/" + relative;
+}
+
+std::string demo_scan() {
+  return std::string(PLASTICFIT_SOURCE_DIR) + "/resources/demo/scan.nii.gz";
 }
 
 }  // namespace pf::test

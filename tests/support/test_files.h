@@ -27,7 +27,11 @@ void write_bytes(const std::filesystem::path& path, const std::vector<unsigned c
 // The bytes of the file; empty when it cannot be read.
 std::string read_text(const std::filesystem::path& path);
 
-// `relative` under the shared test data (/work/shared/data, ../shared/data from the source root).
-std::string shared_data(const std::string& relative);
+// `relative` under the project's real test data (tests/data; NOTICE.md there says what each is).
+std::string test_data(const std::string& relative);
+
+// The demo's real T1 scan (resources/demo/scan.nii.gz, the ITK examples' KmeansTest_T1UCharRaw),
+// which the tests read there rather than keep a second copy.
+std::string demo_scan();
 
 }  // namespace pf::test
