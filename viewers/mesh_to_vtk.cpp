@@ -1,6 +1,6 @@
 #include "viewers/mesh_to_vtk.h"
 
-#include "core/tet_boundary.h"
+#include "core/geometry/tet_boundary.h"
 
 #include <vtkCellArray.h>
 #include <vtkPoints.h>

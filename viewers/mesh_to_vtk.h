@@ -1,6 +1,6 @@
 #pragma once
 // pf::Mesh -> vtkPolyData (its surface triangles, LPS mm). Internal to pf_viewers.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <vtkSmartPointer.h>
 

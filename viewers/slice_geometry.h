@@ -1,7 +1,7 @@
 #pragma once
 // Geometry of the three anatomical slice views in patient LPS space (mm), independent of how
 // the volume is stored. Plain Eigen: no Qt, no VTK, so it is unit-tested without a display.
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <Eigen/Core>
 

@@ -3,7 +3,7 @@
 // vtkImageReslice samples the voxel-space image through inverse(voxel_to_lps) on the plane's
 // grid, and the actor's user matrix puts the 2D result back on the plane. Used by the slice views
 // and, as textured planes, by the 3D view. Internal to pf_viewers.
-#include "core/volume.h"
+#include "core/types/volume.h"
 #include "viewers/slice_geometry.h"
 #include "viewers/window_level.h"
 

@@ -2,8 +2,8 @@
 // What all views of one scan show: the volume, the template meshes and the linked cursor (an
 // LPS point in mm that every slice passes through), plus the display window/level.
 // Views observe it through signals. VTK types are only forward-declared here.
-#include "core/mesh.h"
-#include "core/volume.h"
+#include "core/types/mesh.h"
+#include "core/types/volume.h"
 #include "viewers/mesh_coloring.h"
 #include "viewers/window_level.h"
 

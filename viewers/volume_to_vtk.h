@@ -2,7 +2,7 @@
 // pf::Volume -> vtkImageData in voxel-index space (origin 0, spacing 1, identity direction).
 // The voxel-to-LPS geometry is applied explicitly by the reslicing, because many VTK filters
 // ignore vtkImageData's direction matrix. Internal to pf_viewers.
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <vtkSmartPointer.h>
 

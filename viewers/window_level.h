@@ -1,6 +1,6 @@
 #pragma once
 // Window/level (display contrast) presets. Plain C++: no Qt, no VTK.
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <string>
 #include <vector>

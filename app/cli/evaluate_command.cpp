@@ -2,7 +2,7 @@
 // segmentation: Dice overlap on the mask's grid and symmetric surface distances to its boundary.
 #include "app/cli/commands.h"
 #include "app/cli/evaluation_inputs.h"
-#include "core/overlap_metrics.h"
+#include "core/imaging/overlap_metrics.h"
 #include "io/atomic_file.h"
 
 #include <nlohmann/json.hpp>

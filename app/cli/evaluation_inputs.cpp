@@ -1,7 +1,7 @@
 #include "app/cli/evaluation_inputs.h"
 
-#include "core/surface_voxelization.h"
-#include "core/tet_boundary.h"
+#include "core/geometry/tet_boundary.h"
+#include "core/imaging/surface_voxelization.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"

@@ -1,9 +1,9 @@
 #pragma once
 // The inputs of the evaluation commands (labelmap, evaluate, sample-boundary): a closed organ
 // surface and a reference organ mask, read and checked with errors that name the file.
-#include "core/binary_mask.h"
-#include "core/mesh.h"
-#include "core/volume.h"
+#include "core/imaging/binary_mask.h"
+#include "core/types/mesh.h"
+#include "core/types/volume.h"
 
 #include <string>
 

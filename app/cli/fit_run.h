@@ -3,8 +3,8 @@
 // markers, fit, and write result.obj, result.vtu, report.json and fit.log to the output folder.
 // Implemented in fit_command.cpp, beside the command it was written for.
 #include "app/fit_job/fit_outputs.h"
-#include "core/plastic_fit.h"
-#include "core/tet_mesher.h"
+#include "core/fit/plastic_fit.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/fit_case/fit_case.h"
 
 #include <atomic>

@@ -1,5 +1,5 @@
 #include "app/cli/commands.h"
-#include "core/openblas_kernels.h"
+#include "core/numerics/openblas_kernels.h"
 
 #include <exception>
 #include <iostream>

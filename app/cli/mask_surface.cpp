@@ -1,7 +1,7 @@
 #include "app/cli/mask_surface.h"
 
-#include "core/isotropic_remesh.h"
-#include "core/mesh_topology.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/meshing/isotropic_remesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>

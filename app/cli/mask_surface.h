@@ -1,8 +1,8 @@
 #pragma once
 // A closed, smooth organ surface from a mask or probability map: how templates (and the demo's
 // brain template) are made from segmentations.
-#include "core/binary_mask.h"
-#include "core/mesh.h"
+#include "core/imaging/binary_mask.h"
+#include "core/types/mesh.h"
 
 namespace pf {
 

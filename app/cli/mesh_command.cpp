@@ -1,8 +1,8 @@
 // `mesh SURFACE -o OUT.vtu`: the tetrahedral mesh of a closed template surface (TetGen).
 #include "app/cli/commands.h"
 #include "app/fit_job/template_loading.h"
-#include "core/tet_mesher.h"
-#include "core/tet_quality.h"
+#include "core/geometry/tet_quality.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/mesh/mesh_io.h"
 
 #include <iostream>

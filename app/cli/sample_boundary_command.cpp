@@ -2,7 +2,7 @@
 // coronal and sagittal slices, as a clinician would click them; a fit case from a segmentation.
 #include "app/cli/commands.h"
 #include "app/cli/evaluation_inputs.h"
-#include "core/boundary_sampling.h"
+#include "core/imaging/boundary_sampling.h"
 #include "io/atomic_file.h"
 #include "io/markers/marker_io.h"
 

@@ -2,7 +2,7 @@
 // This is how the demo's brain template is made from the MNI152 grey and white matter maps.
 #include "app/cli/commands.h"
 #include "app/cli/mask_surface.h"
-#include "core/mesh_topology.h"
+#include "core/geometry/mesh_topology.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
 

@@ -2,8 +2,8 @@
 // The engine's input for a fit case as `plasticfit-cli fit` and the app build it: the template
 // loaded (a surface tetrahedralized with the given options), the strains to resume from, and
 // the case's markers on it. One function, so both give the same fit on the same case.
-#include "core/plastic_fit.h"
-#include "core/tet_mesher.h"
+#include "core/fit/plastic_fit.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/fit_case/fit_case.h"
 
 #include <ostream>

@@ -2,7 +2,7 @@
 
 #include "app/fit_job/output_folder.h"
 #include "app/fit_job/template_loading.h"
-#include "core/principal_stretches.h"
+#include "core/fem/principal_stretches.h"
 #include "io/mesh/mesh_io.h"
 
 namespace pf {

@@ -3,8 +3,8 @@
 // and faces), result.vtu (tets with the cell arrays s, principal_stretches, stretch_ratio),
 // report.json, result_highres.obj (the carried high-resolution surface) and fit.log (one JSON
 // line per iteration, appended as the fit runs).
-#include "core/embedded_surface.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/geometry/embedded_surface.h"
 #include "io/fit_case/fit_report.h"
 
 #include <string>

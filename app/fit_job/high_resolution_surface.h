@@ -1,7 +1,7 @@
 #pragma once
 // The case's high-resolution surface (paper Fig. 12) read and embedded in the template's tets,
 // so the fit carries it along, UVs kept: as `plasticfit-cli fit` and the app both do it.
-#include "core/embedded_surface.h"
+#include "core/geometry/embedded_surface.h"
 
 #include <ostream>
 #include <string>

@@ -1,8 +1,8 @@
 #pragma once
 // The template points of marker pairs (attachments, landmarks) as material points of the
 // template's tet mesh, with an error a user can act on for a point that is not on the template.
-#include "core/markers.h"
-#include "core/material_point.h"
+#include "core/geometry/material_point.h"
+#include "core/types/markers.h"
 
 #include <string>
 #include <vector>

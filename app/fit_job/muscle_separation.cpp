@@ -1,8 +1,8 @@
 #include "app/fit_job/muscle_separation.h"
 
 #include "app/fit_job/template_loading.h"
-#include "core/mesh_topology.h"
-#include "core/tet_boundary.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/tet_boundary.h"
 #include "io/atomic_file.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"

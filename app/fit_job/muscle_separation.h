@@ -3,8 +3,8 @@
 // muscles read as templates are (a tet mesh, or a closed surface meshed first), the fixed bones
 // as closed surfaces, pf::separate_muscles with the caller's settings, each muscle written with
 // its input's vertex order and faces, and the report (JSON, and one line per overlapping pair).
-#include "core/contact_separation.h"
-#include "core/mesh.h"
+#include "core/contact/contact_separation.h"
+#include "core/types/mesh.h"
 #include "io/project/project.h"
 
 #include <ostream>

@@ -1,8 +1,8 @@
 #pragma once
 // Plastic strains as a user gives them: the six numbers of one Fp in the paper's order
 // (Fp = [s1 s2 s3; s2 s4 s5; s3 s5 s6]), or a field file with one row of six per tet.
-#include "core/mesh.h"
-#include "core/plastic_strain.h"
+#include "core/fem/plastic_strain.h"
+#include "core/types/mesh.h"
 
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
 #include "app/fit_job/template_loading.h"
 
-#include "core/mesh_topology.h"
-#include "core/surface_check.h"
-#include "core/tet_boundary.h"
-#include "core/tet_mesh_check.h"
+#include "core/fem/tet_mesh_check.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/surface_check.h"
+#include "core/geometry/tet_boundary.h"
 #include "io/file_error.h"
 #include "io/mesh/mesh_io.h"
 

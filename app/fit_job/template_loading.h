@@ -1,8 +1,8 @@
 #pragma once
 // Templates as the commands take them: a closed surface, which is tetrahedralized here, or a tet
 // mesh used as it is. Either way the result is a tet mesh with its outward boundary triangles.
-#include "core/mesh.h"
-#include "core/tet_mesher.h"
+#include "core/meshing/tet_mesher.h"
+#include "core/types/mesh.h"
 
 #include <ostream>
 #include <string>

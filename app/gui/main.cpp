@@ -3,7 +3,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/session/project_session.h"
 #include "app/gui/session/test_script.h"
-#include "core/openblas_kernels.h"
+#include "core/numerics/openblas_kernels.h"
 
 #include <QApplication>
 #include <QMessageBox>

@@ -1,7 +1,7 @@
 #pragma once
 // The PlasticFit main window: the four linked views of a scan and its template meshes, the
 // File and View menus, drag-and-drop of files, and the status bar (LPS position, intensity).
-#include "core/markers.h"
+#include "core/types/markers.h"
 #include "io/fit_case/fit_case.h"
 
 #include <Eigen/Core>

@@ -21,9 +21,9 @@
 //     "resume_from": "previous/result.vtu" }     // its cell array "s" starts the fit
 // "landmarks", "icp" and "attachments" take one file or a list: .csv, or .mrk.json (only that
 // kind is taken from it); "icp" also .fcsv. Unknown keys are errors.
-#include "core/markers.h"
-#include "core/mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/markers.h"
+#include "core/types/mesh.h"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #include "io/fit_case/fit_report.h"
 
-#include "core/tet_quality.h"
+#include "core/geometry/tet_quality.h"
 #include "io/atomic_file.h"
 #include "io/fit_case/fit_settings_json.h"
 

@@ -3,7 +3,7 @@
 // after, iterations, per-stage times, Fp clamps, why it stopped, tet quality before and after,
 // and the settings as given and as used (derived values resolved). What a researcher reads to judge
 // a result without opening it.
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
 #include "io/fit_case/fit_case.h"
 
 #include <string>

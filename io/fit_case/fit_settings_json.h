@@ -1,7 +1,7 @@
 #pragma once
 // pf::FitSettings as a JSON object whose keys are the fields' names (snake_case). Internal to
 // pf_io_case: nlohmann/json stays out of the public headers.
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
 
 #include <nlohmann/json.hpp>
 

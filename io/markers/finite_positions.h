@@ -1,7 +1,7 @@
 #pragma once
 // Writers refuse NaN or infinite positions before touching the file: no format here can
 // store them so that they read back (JSON has no NaN; our readers reject them).
-#include "core/markers.h"
+#include "core/types/markers.h"
 #include "io/file_error.h"
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // Marker files: 3D Slicer markups (.mrk.json, read and write), Slicer .fcsv (import) and CSV.
 // Everything in and out of pf::MarkerSet is LPS millimetres; RAS files are converted here.
-#include "core/markers.h"
+#include "core/types/markers.h"
 
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // The per-format readers and writers behind read_mesh / write_mesh (internal to io/mesh).
 // Readers may assume the file exists and is not empty; read_mesh validates what they return.
 // Writers get a valid, non-empty mesh whose data arrays have the right number of rows.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <string>
 

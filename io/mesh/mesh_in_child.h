@@ -1,7 +1,7 @@
 #pragma once
 // VTK's mesh readers run in a child process (io/isolated_read.h): the Mesh they return comes
 // back through a byte stream (internal to io/mesh).
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <functional>
 #include <string>

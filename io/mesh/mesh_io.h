@@ -21,7 +21,7 @@
 // Surface formats write a tet mesh's boundary triangles; tet formats refuse surfaces. Texture
 // coordinates are only kept by .obj, data arrays only by .vtp/.vtu/.vtk. The header, a comment
 // or (.vtp/.vtu) a field string array "SPACE" says SPACE=LPS.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <string>
 #include <vector>

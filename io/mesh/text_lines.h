@@ -1,7 +1,7 @@
 #pragma once
 // Text mesh formats (OBJ, ASCII STL, TetGen, Vega, PLY headers): line-by-line tokenizing with
 // line numbers for error messages, and locale-independent number parsing and printing.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <ostream>
 #include <string>

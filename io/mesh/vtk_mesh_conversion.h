@@ -1,6 +1,6 @@
 #pragma once
 // pf::Mesh <-> VTK datasets (internal to io/mesh; keeps VTK out of the public header).
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <vtkSmartPointer.h>
 

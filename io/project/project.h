@@ -31,8 +31,8 @@
 // Unknown keys are rejected, naming the key and the keys allowed there: the app rewrites the
 // whole file on save, so a key it ignored (a typo such as "organ", or a newer app's field)
 // would silently be dropped; a newer format gets a new "version", refused with its number.
-#include "core/markers.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/markers.h"
 
 #include <array>
 #include <cstdint>

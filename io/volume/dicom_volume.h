@@ -1,6 +1,6 @@
 #pragma once
 // DICOM halves of read_volume (io/volume/volume_reader.h).
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <string>
 

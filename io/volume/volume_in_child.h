@@ -1,7 +1,7 @@
 #pragma once
 // ITK's and GDCM's readers run in a child process (io/isolated_read.h): the Volume (or the
 // list of series) comes back through a byte stream (internal to io/volume).
-#include "core/volume.h"
+#include "core/types/volume.h"
 #include "io/volume/volume_reader.h"
 
 #include <functional>

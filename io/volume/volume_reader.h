@@ -1,7 +1,7 @@
 #pragma once
 // Reading scans (NIfTI files and DICOM series) into pf::Volume with ITK/GDCM.
 // No ITK type appears here, so including this header costs nothing.
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <string>
 #include <vector>

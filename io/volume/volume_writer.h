@@ -1,7 +1,7 @@
 #pragma once
 // Writing a pf::Volume (a label map of a fitted organ, or any scalar volume) as NIfTI-1 with
 // its exact geometry, so that other tools (3D Slicer, ITK-SNAP, FSL) overlay it on the scan.
-#include "core/volume.h"
+#include "core/types/volume.h"
 
 #include <string>
 

@@ -7,8 +7,8 @@ add_executable(bench_fit bench_fit.cpp)
 target_link_libraries(bench_fit PRIVATE pf_core pf_warnings)
 add_executable(bench_separation bench_separation.cpp)
 target_link_libraries(bench_separation PRIVATE pf_core pf_warnings)
-add_executable(bench_unattached bench_unattached.cpp ../unattached/kidney_case.cpp
-  ../gauss_newton/fit_test_cases.cpp)
+add_executable(bench_unattached bench_unattached.cpp ../fit/kidney_case.cpp
+  ../fit/fit_test_cases.cpp)
 target_link_libraries(bench_unattached PRIVATE pf_core pf_test_support pf_warnings)
 add_executable(bench_brain_case bench_brain_case.cpp)
 target_link_libraries(bench_brain_case PRIVATE pf_core pf_io_volume pf_io_mesh pf_io_markers

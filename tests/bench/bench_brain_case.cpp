@@ -7,15 +7,15 @@
 //   bench_brain_case OUT/result.obj
 // The fit's own start is the same similarity alignment (align_template_to_markers from the ICP
 // markers on the same surface), so "before" here is the fit's "before".
-#include "core/binary_mask.h"
-#include "core/overlap_metrics.h"
-#include "core/similarity_alignment.h"
-#include "core/surface_voxelization.h"
-#include "core/tet_mesher.h"
+#include "core/imaging/binary_mask.h"
+#include "core/imaging/overlap_metrics.h"
+#include "core/fit/similarity_alignment.h"
+#include "core/imaging/surface_voxelization.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
-#include "core/openblas_kernels.h"
+#include "core/numerics/openblas_kernels.h"
 
 #include <algorithm>
 #include <chrono>
@@ -62,10 +62,10 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector3d> icp;
   for (const pf::MarkerPoint& point : pf::read_point_csv(folder + "/icp.csv"))
     icp.push_back(point.position);
-  const pf::BinaryMask organ = pf::fill_cavities(pf::largest_component(pf::threshold_above(
-      pf::read_volume(std::string(PLASTICFIT_TEST_DATA) +
-                      "/volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz"),
-      0.0f)));
+  const pf::BinaryMask organ = pf::fill_cavities(pf::largest_component(
+      pf::threshold_above(pf::read_volume(std::string(PLASTICFIT_TEST_DATA) +
+                                          "/volumes/kmeans-t1/KmeansTest_T1RawSkullStrip.nii.gz"),
+                          0.0f)));
   std::printf("brain case: %ld template vertices, %zu ICP markers; mask %ld voxels (%.1f ml)\n",
               static_cast<long>(template_surface.vertices.rows()), icp.size(), organ.count(),
               organ.count() * organ.voxel_volume() / 1000.0);

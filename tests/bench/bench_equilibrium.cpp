@@ -2,10 +2,10 @@
 // of K on a muscle-like spindle attached at both ends (the Gauss-Newton line-search case).
 // Usage: bench_equilibrium [length_cells=36] [cross_cells=13] [runs=5]
 // 36 x 13 x 13 cells x 6 tets = 36504 tets. Prints medians over `runs`.
-#include "core/equilibrium_solver.h"
-#include "core/plastic_strain.h"
+#include "core/fem/equilibrium_solver.h"
+#include "core/fem/plastic_strain.h"
 #include "spindle_case.h"
-#include "core/openblas_kernels.h"
+#include "core/numerics/openblas_kernels.h"
 
 #include <Eigen/CholmodSupport>
 

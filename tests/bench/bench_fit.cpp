@@ -2,11 +2,11 @@
 // to ~150 markers (140 ICP markers + 10 landmarks) sampled from a forward-simulated anisotropic
 // plastic strain, with ~40 tendon attachments. Prints the total, per-stage and per-phase times.
 // Usage: bench_fit [length_cells=36] [cross_cells=12]   (36 x 12 x 12 x 6 = 31104 tets)
-#include "core/equilibrium_solver.h"
-#include "core/fit_defaults.h"
-#include "core/material_point.h"
-#include "core/openblas_kernels.h"
-#include "core/plastic_fit.h"
+#include "core/fem/equilibrium_solver.h"
+#include "core/fit/fit_defaults.h"
+#include "core/fit/plastic_fit.h"
+#include "core/geometry/material_point.h"
+#include "core/numerics/openblas_kernels.h"
 #include "spindle_case.h"
 
 #include <chrono>

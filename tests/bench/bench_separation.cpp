@@ -5,8 +5,8 @@
 // Columns: triangles inside the other muscle before (both sides), deepest vertex, tets moved,
 // push = sum of both muscles' largest displacements (about depth + gap), wall and CPU seconds.
 // Usage: bench_separation [runs=3]
-#include "core/contact_separation.h"
-#include "core/openblas_kernels.h"
+#include "core/contact/contact_separation.h"
+#include "core/numerics/openblas_kernels.h"
 #include "spindle_case.h"
 
 #include <algorithm>

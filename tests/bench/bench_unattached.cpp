@@ -4,10 +4,10 @@
 // ICP markers and 6 landmarks, no attachments. Prints the total time, iterations, ICP errors
 // and where the time goes (FitResult::phase_seconds).
 // Usage: bench_unattached [max_volume_mm3=50] [icp_markers=400] [levels=4]
-#include "../unattached/kidney_case.h"
+#include "../fit/kidney_case.h"
 
-#include "core/openblas_kernels.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/numerics/openblas_kernels.h"
 
 #include <chrono>
 #include <cstdio>

@@ -8,11 +8,11 @@
 // a speed-up: the iterations differ with the rows (~8 900, 5 700 and 3 500 at 300, 600 and
 // 1 300 rows; 5-15 minutes each on two cores).
 // Marker row counts: 300 600 1300 unless given.
-#include "core/box_tet_mesh.h"
-#include "core/conjugate_gradient.h"
-#include "core/openblas_kernels.h"
-#include "core/plastic_laplacian.h"
-#include "core/woodbury_solver.h"
+#include "core/fit/plastic_laplacian.h"
+#include "core/fit/woodbury_solver.h"
+#include "core/meshing/box_tet_mesh.h"
+#include "core/numerics/conjugate_gradient.h"
+#include "core/numerics/openblas_kernels.h"
 #include "tests/support/random_matrix.h"
 
 #include <algorithm>

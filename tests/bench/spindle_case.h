@@ -1,8 +1,8 @@
 #pragma once
 // A muscle-like test case shared by the benchmarks: a spindle attached at both tendons.
-#include "core/attachment_springs.h"
-#include "core/box_tet_mesh.h"
-#include "core/plastic_strain.h"
+#include "core/fem/attachment_springs.h"
+#include "core/fem/plastic_strain.h"
+#include "core/meshing/box_tet_mesh.h"
 
 #include <Eigen/Core>
 

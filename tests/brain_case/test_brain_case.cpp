@@ -1,11 +1,11 @@
 // The brain demo case is what make_demo.sh makes, its markers lie on the subject's brain, and
 // the similarity alignment to them (the "before" of its fit) brings the template closer to the
 // subject's brain than the centroid-and-volume placement it starts from.
-#include "core/binary_mask.h"
-#include "core/overlap_metrics.h"
-#include "core/similarity_alignment.h"
-#include "core/surface_voxelization.h"
-#include "core/tet_mesher.h"
+#include "core/fit/similarity_alignment.h"
+#include "core/imaging/binary_mask.h"
+#include "core/imaging/overlap_metrics.h"
+#include "core/imaging/surface_voxelization.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"

@@ -1,6 +1,6 @@
 // plasticfit-cli simulate, run as a user would on a 20 x 10 x 10 mm box: shapes checked against
 // the analytic equilibrium of a uniform plastic strain, errors checked for one clear line.
-#include "core/box_tet_mesh.h"
+#include "core/meshing/box_tet_mesh.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/obj_text.h"

@@ -1,10 +1,10 @@
 // The bundled demo case must be what the app and the engine expect: a real scan and one closed,
 // manifold brain shell with good triangles lying over that scan's brain.
-#include "core/binary_mask.h"
-#include "core/mesh_topology.h"
-#include "core/surface_check.h"
-#include "core/tet_mesher.h"
-#include "core/tet_quality.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/surface_check.h"
+#include "core/geometry/tet_quality.h"
+#include "core/imaging/binary_mask.h"
+#include "core/meshing/tet_mesher.h"
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
 

@@ -1,5 +1,5 @@
 #include "app/cli/mask_surface.h"
-#include "core/mesh_topology.h"
+#include "core/geometry/mesh_topology.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

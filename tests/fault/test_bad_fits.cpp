@@ -1,8 +1,8 @@
 // Templates the FEM model cannot use and markers it cannot meet: a clear error for inverted or
 // flat tets; for markers far outside the template or contradicting each other, a fit that
 // reports how far it got and returns its best shape (never a worse or broken one).
-#include "core/box_tet_mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/meshing/box_tet_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -78,7 +78,8 @@ TEST(BadSettings, IterationCountsBelowOneAreRefused) {
                  no_iterations);
   FitSettings no_stall_window = quick_settings();
   no_stall_window.stall_iterations = 0;
-  expect_refused(held_bar(Eigen::Vector3d(0, 2, 0)), "stall_iterations must be >= 1", no_stall_window);
+  expect_refused(held_bar(Eigen::Vector3d(0, 2, 0)), "stall_iterations must be >= 1",
+                 no_stall_window);
 }
 
 TEST(UnreachableMarkers, FarOutsideTheTemplateTheFitReportsAndKeepsTheBestShape) {

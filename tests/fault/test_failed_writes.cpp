@@ -2,7 +2,7 @@
 // byte and no temporary file is left behind; a save killed half-way leaves the previous file.
 // CI runs as root, so failures are injected: a write error on the stream, a file size limit
 // (as a full disk), a device target, a process killed in the middle of a save.
-#include "core/box_tet_mesh.h"
+#include "core/meshing/box_tet_mesh.h"
 #include "io/atomic_file.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"

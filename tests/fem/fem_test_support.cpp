@@ -2,8 +2,8 @@
 
 #include <Eigen/Dense>
 
-#include "core/box_tet_mesh.h"
-#include "core/plastic_strain.h"
+#include "core/fem/plastic_strain.h"
+#include "core/meshing/box_tet_mesh.h"
 
 #include <Eigen/QR>
 

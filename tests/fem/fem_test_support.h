@@ -1,7 +1,7 @@
 #pragma once
 // Shared fixtures of the FEM tests: small jittered box tet meshes, random well-shaped tets and
 // plastic strains, and central finite differences.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <Eigen/Core>
 

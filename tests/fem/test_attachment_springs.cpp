@@ -1,7 +1,7 @@
 // Attachment springs on material points: position, gradient and Hessian against central
 // differences, and clear errors for springs that point outside the mesh.
-#include "core/attachment_springs.h"
-#include "core/elastic_model.h"
+#include "core/fem/attachment_springs.h"
+#include "core/fem/elastic_model.h"
 #include "fem_test_support.h"
 
 #include <gtest/gtest.h>

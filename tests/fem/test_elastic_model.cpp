@@ -1,8 +1,8 @@
 // The assembled elastic model of a small jittered box mesh: energy, gradient, Hessian and
 // plastic derivative against central differences, with a non-uniform plastic strain and a
 // deformed shape far from rest; the fixed patterns reproduce a plain triplet assembly.
-#include "core/elastic_model.h"
-#include "core/plastic_strain.h"
+#include "core/fem/elastic_model.h"
+#include "core/fem/plastic_strain.h"
 #include "fem_test_support.h"
 
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // plastic stretch with matching attachments gives the analytically stretched mesh, a free
 // object's equilibrium has the six rigid motions in the nullspace of the exact K (and only
 // there), warm starts converge in a few Newton steps, and failures are reported.
-#include "core/equilibrium_solver.h"
-#include "core/plastic_strain.h"
-#include "core/rigid_pin.h"
+#include "core/fem/equilibrium_solver.h"
+#include "core/fem/plastic_strain.h"
+#include "core/fem/rigid_pin.h"
 #include "fem_test_support.h"
 
 #include <Eigen/Dense>

@@ -1,6 +1,6 @@
 // The stable neo-Hookean material: stress and stress derivative against finite differences,
 // zero stress at rest and agreement with linear elasticity for small strains.
-#include "core/stable_neo_hookean.h"
+#include "core/fem/stable_neo_hookean.h"
 #include "fem_test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // One plastically deformed tet: gradient, Hessian and plastic derivative against central
 // differences for random well-shaped tets, random SPD plastic strains, and deformations near
 // and far from the plastic rest shape.
-#include "core/tet_element.h"
+#include "core/fem/tet_element.h"
 #include "fem_test_support.h"
 
 #include <Eigen/Dense>

@@ -1,7 +1,7 @@
 // Degenerate or inverted template tets are reported with their indices, never used silently.
-#include "core/box_tet_mesh.h"
-#include "core/elastic_model.h"
-#include "core/tet_mesh_check.h"
+#include "core/fem/elastic_model.h"
+#include "core/fem/tet_mesh_check.h"
+#include "core/meshing/box_tet_mesh.h"
 
 #include <gtest/gtest.h>
 

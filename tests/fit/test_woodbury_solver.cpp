@@ -1,8 +1,8 @@
-#include "core/woodbury_solver.h"
+#include "core/fit/woodbury_solver.h"
 
-#include "core/box_tet_mesh.h"
-#include "core/conjugate_gradient.h"
-#include "core/plastic_laplacian.h"
+#include "core/fit/plastic_laplacian.h"
+#include "core/meshing/box_tet_mesh.h"
+#include "core/numerics/conjugate_gradient.h"
 #include "tests/support/random_matrix.h"
 
 #include <Eigen/Cholesky>

@@ -1,7 +1,7 @@
 // `plasticfit-cli batch PROJECT -j N` and `fit PROJECT --organ NAME` run as a user runs them, on
 // a project of tiny organs with known answers: boxes whose ends are attached to a copy stretched
 // along x, with ICP markers sampled on that copy (a uniform Fp reaches it without stress).
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 #include "io/mesh/mesh_io.h"
 #include "io/project/project.h"
 #include "tests/support/cli_run.h"

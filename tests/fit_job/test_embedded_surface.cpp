@@ -1,10 +1,10 @@
 // A high-resolution surface carried by the tets (paper Fig. 12): under an affine deformation of
 // the tets it moves by exactly that map, keeping its triangles and texture coordinates; points
 // slightly outside the template are snapped onto its surface first.
-#include "core/box_tet_mesh.h"
-#include "core/embedded_surface.h"
-#include "core/principal_stretches.h"
-#include "core/plastic_strain.h"
+#include "core/meshing/box_tet_mesh.h"
+#include "core/geometry/embedded_surface.h"
+#include "core/fem/principal_stretches.h"
+#include "core/fem/plastic_strain.h"
 
 #include <gtest/gtest.h>
 

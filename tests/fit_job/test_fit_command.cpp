@@ -1,8 +1,8 @@
 // `plasticfit-cli fit` run as a user runs it, on a tiny attached case with a known answer: a
 // 20 x 10 x 10 mm box whose ends are attached to a copy stretched 1.25x along x, with ICP
 // markers sampled on that copy. A uniform Fp = diag(1.25, 1, 1) reaches it without stress.
-#include "core/mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/mesh.h"
 #include "io/markers/marker_io.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/support/cli_run.h"

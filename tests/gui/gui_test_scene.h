@@ -1,7 +1,7 @@
 #pragma once
 // Synthetic scans and meshes for the GUI tests, and checks of rendered pixels.
-#include "core/mesh.h"
-#include "core/volume.h"
+#include "core/types/mesh.h"
+#include "core/types/volume.h"
 
 #include <QColor>
 #include <QImage>

@@ -4,7 +4,7 @@
 #include "app/gui/fitting/fit_color_fields.h"
 #include "app/gui/fitting/fit_plots.h"
 #include "app/gui/fitting/plot_widget.h"
-#include "core/box_tet_mesh.h"
+#include "core/meshing/box_tet_mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 # the saved project checked independently, the overlap highlight before and after rendered.
 add_executable(test_gui_separation test_gui_separation.cpp
   ${PROJECT_SOURCE_DIR}/tests/gui/gui_test_scene.cpp
-  ${PROJECT_SOURCE_DIR}/tests/separation/separation_cases.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/contact/separation_cases.cpp)
 set_target_properties(test_gui_separation PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_gui_separation PRIVATE
   PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}")

@@ -1,5 +1,5 @@
 // GUI tests of overlap removal under Xvfb, on a project made here: two spindle muscles (coarse
-// tet meshes, tests/separation) whose fit results overlap by 3 mm along a contact strip, inside
+// tet meshes, tests/contact) whose fit results overlap by 3 mm along a contact strip, inside
 // a synthetic scan. Fit > Remove overlaps between organs runs in the background; the report,
 // the files written and the saved project are checked against independent overlap tests, and
 // the highlight is looked for on the slices and in 3D before and after. Screenshots go to
@@ -11,11 +11,11 @@
 #include "app/gui/separation/separation_runner.h"
 #include "app/gui/separation/separation_ui.h"
 #include "app/gui/session/project_session.h"
-#include "core/penetration_detection.h"
+#include "core/contact/penetration_detection.h"
 #include "io/mesh/mesh_io.h"
 #include "io/project/project.h"
+#include "tests/contact/separation_cases.h"
 #include "tests/gui/gui_test_scene.h"
-#include "tests/separation/separation_cases.h"
 #include "tests/support/test_surfaces.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Scratch files and example markers shared by the marker I/O tests.
-#include "core/markers.h"
+#include "core/types/markers.h"
 #include "tests/support/file_errors.h"
 #include "tests/support/test_files.h"
 

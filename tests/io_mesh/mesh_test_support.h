@@ -1,8 +1,8 @@
 #pragma once
 // Small meshes with known geometry shared by the mesh I/O tests; scratch files and the expected
 // pf::FileError come from tests/support.
-#include "core/mesh.h"
-#include "core/tet_boundary.h"
+#include "core/geometry/tet_boundary.h"
+#include "core/types/mesh.h"
 #include "tests/support/file_errors.h"
 #include "tests/support/test_files.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Test helpers for the volume readers: byte-level copies of the shared scans and expected voxel
 // positions. Paths into the shared data and each test's scratch folder come from tests/support.
-#include "core/volume.h"
+#include "core/types/volume.h"
 #include "tests/support/test_files.h"
 
 #include <gtest/gtest.h>

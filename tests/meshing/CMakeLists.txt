@@ -1,5 +1,6 @@
+# core/meshing: TetGen meshes of closed surfaces, box meshes.
 pf_add_gtest(test_meshing
-  SOURCES test_surface_check.cpp test_tet_mesher.cpp test_tet_quality.cpp test_material_point.cpp
+  SOURCES test_box_tet_mesh.cpp test_tet_mesher.cpp
   LIBS pf_core pf_test_support
   LABELS meshing)
 

@@ -1,7 +1,7 @@
 // plasticfit-cli mesh, run as a user would: an OBJ in, a VTU out, a summary or one error line.
-#include "core/mesh_topology.h"
-#include "core/tet_boundary.h"
-#include "core/tet_quality.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/tet_boundary.h"
+#include "core/geometry/tet_quality.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/obj_text.h"

@@ -1,7 +1,7 @@
-#include "core/mesh_topology.h"
-#include "core/tet_boundary.h"
-#include "core/tet_mesher.h"
-#include "core/tet_quality.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/tet_boundary.h"
+#include "core/geometry/tet_quality.h"
+#include "core/meshing/tet_mesher.h"
 #include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>

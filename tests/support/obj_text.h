@@ -1,6 +1,6 @@
 #pragma once
 // OBJ text written by hand, so that a test does not depend on the mesh writer it checks against.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <filesystem>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Closed test surfaces built in code, with outward triangles.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 namespace pf::test {
 
@@ -9,7 +9,7 @@ Mesh icosphere(int subdivisions, double radius);
 
 // Axis-aligned box [0, size] on a grid of `cells` per axis: each face split into rectangles,
 // two triangles each, every diagonal from the grid's lower corner to its upper one (as in the
-// boundary of core/box_tet_mesh).
+// boundary of core/meshing/box_tet_mesh).
 Mesh box_surface(const Eigen::Vector3d& size, const Eigen::Vector3i& cells);
 
 // The same with n x n rectangles on every face.

@@ -1,7 +1,7 @@
 #include "app/gui/fitting/fit_color_fields.h"
 
-#include "core/surface_closest_point.h"
-#include "core/tet_boundary.h"
+#include "core/geometry/surface_closest_point.h"
+#include "core/geometry/tet_boundary.h"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 #pragma once
 // The fields the 3D view paints on a fit's result (paper Fig. 1d-e): how far the result lies
 // from the template, and how much the plastic strain stretches each tet.
-#include "core/mesh.h"
+#include "core/types/mesh.h"
 
 #include <Eigen/Core>
 

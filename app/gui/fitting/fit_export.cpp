@@ -2,7 +2,7 @@
 
 #include "app/fit_job/fit_outputs.h"
 #include "app/fit_job/template_loading.h"
-#include "core/surface_voxelization.h"
+#include "core/imaging/surface_voxelization.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"
 #include "io/mesh/mesh_io.h"

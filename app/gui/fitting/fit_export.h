@@ -3,9 +3,9 @@
 // surface (.stl .obj .ply .vtp: the template surface's vertices and faces, moved), the tets
 // (.vtu with the cell arrays s, principal_stretches and stretch_ratio; .veg; .node/.ele) and
 // report.json.
-#include "core/embedded_surface.h"
-#include "core/plastic_fit.h"
-#include "core/volume.h"
+#include "core/fit/plastic_fit.h"
+#include "core/geometry/embedded_surface.h"
+#include "core/types/volume.h"
 #include "io/fit_case/fit_case.h"
 
 #include <string>

@@ -2,8 +2,8 @@
 // A fit as the app runs it: the case (markers, settings, where it came from) and the engine's
 // input built from it exactly as `plasticfit-cli fit` builds it, so the app and the CLI give the
 // same result on the same case.
-#include "core/embedded_surface.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/geometry/embedded_surface.h"
 #include "io/fit_case/fit_case.h"
 
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 // The fit dock's controls: Run and Cancel, the progress (stage, iteration, objective, marker
 // errors) and the settings of the next run.
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
 
 #include <QString>
 #include <QWidget>

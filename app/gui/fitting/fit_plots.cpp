@@ -1,6 +1,6 @@
 #include "app/gui/fitting/fit_plots.h"
 
-#include "core/tet_quality.h"
+#include "core/geometry/tet_quality.h"
 
 #include <QHBoxLayout>
 

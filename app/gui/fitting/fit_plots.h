@@ -2,8 +2,8 @@
 // The fit's figures in one panel: the marker-error histogram (paper Fig. 16), the minimum
 // dihedral angles of the tets before and after (Fig. 17) and the convergence curve (Fig. 9).
 #include "app/gui/fitting/plot_widget.h"
-#include "core/mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/mesh.h"
 
 #include <QWidget>
 

@@ -1,8 +1,8 @@
 #include "app/gui/fitting/fit_review.h"
 
 #include "app/gui/fitting/fit_color_fields.h"
-#include "core/plastic_strain.h"
-#include "core/principal_stretches.h"
+#include "core/fem/plastic_strain.h"
+#include "core/fem/principal_stretches.h"
 #include "viewers/viewer_scene.h"
 
 namespace pf {

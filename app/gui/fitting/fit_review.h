@@ -3,8 +3,8 @@
 // scene meshes with their own colours and toggles (contours on the slices, paper Fig. 18-19),
 // and the result painted in 3D by its distance to the template or its plastic stretches
 // (Fig. 1d-e).
-#include "core/mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/mesh.h"
 
 #include <QColor>
 #include <QObject>

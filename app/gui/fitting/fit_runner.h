@@ -3,8 +3,8 @@
 // iteration with the current shape (delivered on the GUI thread), cancel at the engine's next
 // safe point (the engine then returns the best shape so far), and the result when it ends.
 // Any source of a FitInput (a case folder, the marker model) drives the same runner.
-#include "core/mesh.h"
-#include "core/plastic_fit.h"
+#include "core/fit/plastic_fit.h"
+#include "core/types/mesh.h"
 
 #include <QMetaType>
 #include "app/gui/worker_thread.h"

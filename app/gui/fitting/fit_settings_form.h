@@ -1,8 +1,8 @@
 #pragma once
 // The fit settings a user may want to change, each with the engine's default: weights and the
 // ICP stop left empty are derived from the template's size (shown as "auto: value").
-#include "core/fit_defaults.h"
-#include "core/plastic_fit.h"
+#include "core/fit/fit_defaults.h"
+#include "core/fit/plastic_fit.h"
 
 #include <QWidget>
 

@@ -8,7 +8,7 @@
 #include "app/gui/fitting/fit_settings_form.h"
 #include "app/gui/fitting/overlay_controls.h"
 #include "app/gui/fitting/template_loader.h"
-#include "core/fit_defaults.h"
+#include "core/fit/fit_defaults.h"
 #include "viewers/viewer_scene.h"
 
 #include <QAction>

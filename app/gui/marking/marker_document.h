@@ -3,7 +3,7 @@
 // attachments, each with a label, LPS mm positions, a lock flag and, after a fit, its error.
 // Every edit is one QUndoCommand on undoStack() (Ctrl+Z / Ctrl+Shift+Z); selection and fit
 // errors are view state, not edits. Qt Core/Widgets only (no VTK).
-#include "core/markers.h"
+#include "core/types/markers.h"
 #include "io/project/project_edit.h"  // pf::MarkerKind, shared with the project journal
 
 #include <Eigen/Core>

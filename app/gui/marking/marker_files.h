@@ -1,7 +1,7 @@
 #pragma once
 // The marker files the app reads and writes, all through io/markers, so that the app opens
 // what the CLI's `fit` reads and the reverse. Qt-free.
-#include "core/markers.h"
+#include "core/types/markers.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "app/gui/separation/overlap_triangles.h"
 
-#include "core/penetration_detection.h"
+#include "core/contact/penetration_detection.h"
 
 #include <algorithm>
 #include <stdexcept>

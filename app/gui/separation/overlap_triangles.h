@@ -1,7 +1,7 @@
 #pragma once
 // Which surface triangles of each muscle overlap another organ: the highlight the app draws on
 // the meshes before and after the separation. Qt-free; the queries are core's
-// (core/penetration_detection.h), independent of the report's counts.
+// (core/contact/penetration_detection.h), independent of the report's counts.
 #include "app/fit_job/muscle_separation.h"
 
 #include <vector>

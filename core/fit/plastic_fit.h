@@ -1,0 +1,120 @@
+#pragma once
+// The fit of a template to a scan's markers (paper §3.3–3.7, Eq. 3–20): find plastic strains s
+// and the equilibrium shape x that meet landmarks and ICP markers, by Gauss–Newton with the
+// Woodbury solve and a Brent line search, in stages. An attached template is held by its
+// attachment springs; one without attachments (a liver, a bone, a brain) starts from a
+// similarity alignment to the markers, its equilibria are fixed in the gauge of Eq. 19–20 and
+// its rigid motion follows the markers by block-coordinate descent (core/fit/rigid_gauge.h). One
+// API for the CLI and the app: progress callback, cancel flag, resume from a previous s.
+#include "core/geometry/similarity_transform.h"
+#include "core/types/mesh.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pf {
+
+// A correspondence whose template side is given in template coordinates (mm, LPS); the fit
+// embeds it as a material point of the tet mesh.
+struct FitPair {
+  std::string label;
+  Eigen::Vector3d template_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+};
+
+struct FitInput {
+  Mesh tet_mesh;                             // tets + boundary triangles (template surface order)
+  std::vector<FitPair> landmarks;            // material point -> scan position
+  std::vector<FitPair> attachments;          // material point -> position on the bone
+  std::vector<Eigen::Vector3d> icp_targets;  // must lie on the result's surface
+  std::vector<std::string> icp_labels;       // same length as icp_targets, may be empty
+  Eigen::VectorXd initial_s;  // resume from a previous result's s (6 per tet); empty: none
+};
+
+struct FitSettings {
+  // Weights relative to |L s|^2, per marker (DESIGN.md "Units": in mm with E = 1). Zero or
+  // negative means "derive from the template's size" (so organs of 2–30 cm need no tuning).
+  double alpha = 0;                 // landmarks and ICP markers
+  double beta = 0;                  // attachment energy in the objective
+  double attachment_stiffness = 0;  // spring constant c_att in the equilibrium
+  double youngs_modulus = 1.0;
+  double poisson_ratio = 0.45;
+  // Stages: attachments only (constant s first), + landmarks, then attachments + ICP markers.
+  bool keep_landmarks_in_icp_stage = true;    // the paper drops them; keeping costs nothing
+  double landmark_weight_in_icp_stage = 0.1;  // relative to alpha when kept
+  int max_iterations_per_stage = 20;
+  double icp_max_error_stop = 0;  // mm; <= 0: derived from the template's size
+  double eta_stop = 0.01;         // stop when the accepted line-search step is below this
+  // A stage has converged when one iteration lowers its objective by less than this fraction
+  // of the stage's first objective (100x looser for the guiding stages before the last).
+  double stage_relative_decrease_stop = 1e-5;
+  // A stage has also converged when its relinearized objective has not fallen below its best by
+  // stall_relative_decrease of it for stall_iterations iterations in a row (markers on a voxel
+  // staircase: the fit circles at the data's accuracy); it then returns its best iterate.
+  int stall_iterations = 4;
+  double stall_relative_decrease = 1e-3;
+  double fp_eigenvalue_floor = 0.01;
+};
+
+struct MarkerErrors {
+  std::vector<double> landmarks, icp, attachments;  // mm, one per marker
+  double mean(const std::vector<double>& e) const;
+  double max(const std::vector<double>& e) const;
+};
+
+struct FitIteration {
+  std::string stage;
+  int iteration = 0;
+  double objective = 0;  // after the line search, with this iteration's ICP closest points
+  // At the new iterate with its own closest points (what the next iteration starts from): ICP
+  // markers' new closest points can raise it above `objective`. The stall test uses this one.
+  double relinearized_objective = 0;
+  double eta = 0;
+  int line_search_evaluations = 0;
+  int clamped_tets = 0;
+  double seconds = 0;
+  MarkerErrors errors;
+};
+
+struct FitProgress {
+  const FitIteration& iteration;
+  const Eigen::VectorXd& x;  // current shape (3n, vertex-major)
+};
+
+struct FitResult {
+  Eigen::VectorXd x, s;
+  // before: the template as given (attached) or after the similarity alignment (un-attached).
+  MarkerErrors before, after;
+  SimilarityTransform alignment;  // the un-attached fit's start; identity when attached
+  std::vector<FitIteration> log;
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  // Where the time went: "factorization" (K), "Z solves", "Woodbury", "line-search equilibria",
+  // "closest points", "gauge" (un-attached: constraints, projection, rigid steps), "other".
+  std::vector<std::pair<std::string, double>> phase_seconds;
+  FitSettings settings;  // those the fit ran with, the derived weights and ICP stop resolved
+  double objective = 0;  // of the returned iterate, in its stage's terms
+  int clamp_events = 0;
+  std::string stop_reason;  // "max ICP error reached", "step below eta_stop", "stalls", ...
+  bool cancelled = false;
+  bool diverged = false;  // best shape kept and returned anyway
+};
+
+// Attached stages: a uniform s fitted to the attachments and landmarks, then attachments only,
+// + landmarks, then attachments + ICP markers (+ landmarks at landmark_weight_in_icp_stage when
+// kept). Un-attached stages: a uniform s fitted to the landmarks and ICP markers, then the
+// landmarks, then the ICP markers (+ landmarks as above). With input.initial_s (a resume) the
+// fit starts there and runs only the last two stages (landmarks, then ICP).
+// Throws std::invalid_argument for unusable input (no tets, markers outside the template, one
+// or two attachments or attachments on one line; without attachments: fewer than 4 markers or
+// markers on one plane, landmarks whose best fit is a mirror image). A stage that converges,
+// stalls or reaches its iteration cap ends on its best iterate (by the relinearized objective);
+// on cancel or divergence the fit returns its last accepted iterate, never a failed one.
+FitResult fit_template(const FitInput& input, const FitSettings& settings,
+                       const std::function<void(const FitProgress&)>& progress = {},
+                       const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace pf
