@@ -1,5 +1,5 @@
 #pragma once
-// Default weights of the attached fit scaled by the template, so organs from 2 to 30 cm and
+// Default weights of the fit scaled by the template, so organs from 2 to 30 cm and
 // meshes of a few hundred to ~100k tets need no tuning (DESIGN.md "Units").
 //
 // Why this scaling: s is dimensionless and Lsc has integer entries, so for a smooth plastic
@@ -10,7 +10,7 @@
 // equilibrium compete with the elastic energy (E size³ for a strain of the whole organ) through
 // c_att d² with d ∝ size, so c_att / E ∝ size. The references are the prototype's figures
 // (α = 1e3, β = 1e2, c_att = 10 E on a ~100 mm beam of ~5000 tets, in mm).
-#include "core/fit/plastic_fit.h"
+#include "core/fit/fit_settings.h"
 
 namespace pf {
 

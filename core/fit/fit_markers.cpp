@@ -13,12 +13,12 @@
 namespace pf {
 
 std::vector<MaterialPoint> embed_fit_pairs(const MaterialPointEmbedder& embedder,
-                                           const std::vector<FitPair>& pairs,
+                                           const std::vector<MarkerPair>& pairs,
                                            const std::string& kind, double max_distance) {
   std::vector<MaterialPoint> points;
   points.reserve(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const FitPair& pair = pairs[i];
+    const MarkerPair& pair = pairs[i];
     const std::string name =
         kind + " " + (pair.label.empty() ? "#" + std::to_string(i + 1) : "'" + pair.label + "'");
     if (!pair.template_point.allFinite() || !pair.target.allFinite())
@@ -37,7 +37,7 @@ std::vector<MaterialPoint> embed_fit_pairs(const MaterialPointEmbedder& embedder
 }
 
 std::vector<MarkerTerm> marker_terms(const std::vector<MaterialPoint>& points,
-                                     const std::vector<FitPair>& pairs, double weight) {
+                                     const std::vector<MarkerPair>& pairs, double weight) {
   std::vector<MarkerTerm> terms;
   terms.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -122,7 +122,7 @@ SparseMatrixd scaled_marker_rows(const std::vector<MarkerTerm>& terms, const Tet
 }
 
 std::vector<double> marker_distances(const std::vector<MaterialPoint>& points,
-                                     const std::vector<FitPair>& pairs, const Tetrahedra& tets,
+                                     const std::vector<MarkerPair>& pairs, const Tetrahedra& tets,
                                      const Eigen::VectorXd& x) {
   std::vector<double> d;
   d.reserve(points.size());

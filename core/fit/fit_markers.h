@@ -4,9 +4,9 @@
 // Landmarks and attachments are embedded once in the template; ICP markers get the closest
 // point of the current surface, frozen during one Gauss–Newton iteration.
 #include "core/fem/tet_block_pattern.h"
-#include "core/fit/plastic_fit.h"
 #include "core/geometry/material_point.h"
 #include "core/geometry/surface_closest_point.h"
+#include "core/types/markers.h"
 #include "core/types/mesh.h"
 
 #include <Eigen/Core>
@@ -35,11 +35,11 @@ struct MarkerTerm {
 // std::invalid_argument naming the kind and label of a point farther than `max_distance` (mm)
 // outside the tet mesh, or a non-finite point.
 std::vector<MaterialPoint> embed_fit_pairs(const MaterialPointEmbedder& embedder,
-                                           const std::vector<FitPair>& pairs,
+                                           const std::vector<MarkerPair>& pairs,
                                            const std::string& kind, double max_distance);
 
 std::vector<MarkerTerm> marker_terms(const std::vector<MaterialPoint>& points,
-                                     const std::vector<FitPair>& pairs, double weight);
+                                     const std::vector<MarkerPair>& pairs, double weight);
 
 // ICP terms for the surface of the last closest.update(x) (x as given to it): one per target,
 // along the direction from the target to its closest point, or along the face normal when the
@@ -65,7 +65,7 @@ SparseMatrixd scaled_marker_rows(const std::vector<MarkerTerm>& terms, const Tet
 
 // |A_k x - y_k| per material point (mm).
 std::vector<double> marker_distances(const std::vector<MaterialPoint>& points,
-                                     const std::vector<FitPair>& pairs, const Tetrahedra& tets,
+                                     const std::vector<MarkerPair>& pairs, const Tetrahedra& tets,
                                      const Eigen::VectorXd& x);
 
 }  // namespace pf

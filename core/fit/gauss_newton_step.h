@@ -1,5 +1,6 @@
 #pragma once
-// One Gauss–Newton step of the attached fit (paper §3.4, Eq. 8–14) for the objective
+// One Gauss–Newton step of the fit (paper §3.4, Eq. 8–14; un-attached fits add the gauge of
+// core/fit/rigid_gauge.h) for the objective
 //   f(s) = ½ |L s|² + Σ_k ½ c_k |A_k x(s) + b_k|²,   f_net(s, x(s)) = 0.
 // With R = [√c_k A_k] and the scaled residuals r̂ = R x + √c b, J = dx/ds = -K⁻¹ D
 // (K = ∂f_net/∂x, D = ∂f_net/∂s), Z = R J, the step solves (L² + ZᵀZ) Δs = -(L² s + Zᵀ r̂),

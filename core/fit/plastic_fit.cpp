@@ -64,7 +64,7 @@ constexpr double kMaxStrainStep = 0.5;
 // How much looser the convergence test of the guiding stages is than that of the last stage.
 constexpr double kGuideStageLooseness = 100.0;
 
-void check_attachments_hold(const std::vector<FitPair>& attachments, double size) {
+void check_attachments_hold(const std::vector<MarkerPair>& attachments, double size) {
   if (attachments.empty()) return;  // an un-attached fit
   Eigen::MatrixXd p(attachments.size(), 3);
   for (std::size_t i = 0; i < attachments.size(); ++i) p.row(i) = attachments[i].template_point;
@@ -79,7 +79,7 @@ void check_attachments_hold(const std::vector<FitPair>& attachments, double size
 // The scan-side markers must span a volume, or the shape along the missing direction is free.
 std::vector<Eigen::Vector3d> all_targets(const FitInput& input) {
   std::vector<Eigen::Vector3d> targets = input.icp_targets;
-  for (const FitPair& l : input.landmarks) targets.push_back(l.target);
+  for (const MarkerPair& l : input.landmarks) targets.push_back(l.target);
   return targets;
 }
 
@@ -533,7 +533,7 @@ FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
   const RigidMotion from_markers = principal_frame(targets);
   const RigidMotion to_markers = from_markers.inverse();
   FitInput in_markers = input;
-  for (FitPair& l : in_markers.landmarks)
+  for (MarkerPair& l : in_markers.landmarks)
     l.target = snapped_to_marker_grid(to_markers.apply(l.target));
   for (Eigen::Vector3d& z : in_markers.icp_targets) z = snapped_to_marker_grid(to_markers.apply(z));
   const SimilarityTransform alignment =
@@ -541,7 +541,7 @@ FitResult fit_unattached(const FitInput& input, const FitSettings& settings,
   const RigidMotion aligned{alignment.rotation, alignment.translation};
   const RigidMotion to_template = aligned.inverse();
   FitInput in_template = std::move(in_markers);
-  for (FitPair& l : in_template.landmarks) l.target = to_template.apply(l.target);
+  for (MarkerPair& l : in_template.landmarks) l.target = to_template.apply(l.target);
   for (Eigen::Vector3d& z : in_template.icp_targets) z = to_template.apply(z);
   const RigidMotion to_scan = from_markers.after(aligned);
   SimilarityTransform scale_only;

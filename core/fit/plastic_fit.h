@@ -6,7 +6,9 @@
 // similarity alignment to the markers, its equilibria are fixed in the gauge of Eq. 19–20 and
 // its rigid motion follows the markers by block-coordinate descent (core/fit/rigid_gauge.h). One
 // API for the CLI and the app: progress callback, cancel flag, resume from a previous s.
+#include "core/fit/fit_settings.h"
 #include "core/geometry/similarity_transform.h"
+#include "core/types/markers.h"
 #include "core/types/mesh.h"
 
 #include <Eigen/Core>
@@ -18,46 +20,15 @@
 
 namespace pf {
 
-// A correspondence whose template side is given in template coordinates (mm, LPS); the fit
-// embeds it as a material point of the tet mesh.
-struct FitPair {
-  std::string label;
-  Eigen::Vector3d template_point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
-};
-
+// Landmarks and attachments are correspondences whose template side is given in template
+// coordinates (mm, LPS); the fit embeds it as a material point of the tet mesh.
 struct FitInput {
   Mesh tet_mesh;                             // tets + boundary triangles (template surface order)
-  std::vector<FitPair> landmarks;            // material point -> scan position
-  std::vector<FitPair> attachments;          // material point -> position on the bone
+  std::vector<MarkerPair> landmarks;         // material point -> scan position
+  std::vector<MarkerPair> attachments;       // material point -> position on the bone
   std::vector<Eigen::Vector3d> icp_targets;  // must lie on the result's surface
   std::vector<std::string> icp_labels;       // same length as icp_targets, may be empty
   Eigen::VectorXd initial_s;  // resume from a previous result's s (6 per tet); empty: none
-};
-
-struct FitSettings {
-  // Weights relative to |L s|^2, per marker (DESIGN.md "Units": in mm with E = 1). Zero or
-  // negative means "derive from the template's size" (so organs of 2–30 cm need no tuning).
-  double alpha = 0;                 // landmarks and ICP markers
-  double beta = 0;                  // attachment energy in the objective
-  double attachment_stiffness = 0;  // spring constant c_att in the equilibrium
-  double youngs_modulus = 1.0;
-  double poisson_ratio = 0.45;
-  // Stages: attachments only (constant s first), + landmarks, then attachments + ICP markers.
-  bool keep_landmarks_in_icp_stage = true;    // the paper drops them; keeping costs nothing
-  double landmark_weight_in_icp_stage = 0.1;  // relative to alpha when kept
-  int max_iterations_per_stage = 20;
-  double icp_max_error_stop = 0;  // mm; <= 0: derived from the template's size
-  double eta_stop = 0.01;         // stop when the accepted line-search step is below this
-  // A stage has converged when one iteration lowers its objective by less than this fraction
-  // of the stage's first objective (100x looser for the guiding stages before the last).
-  double stage_relative_decrease_stop = 1e-5;
-  // A stage has also converged when its relinearized objective has not fallen below its best by
-  // stall_relative_decrease of it for stall_iterations iterations in a row (markers on a voxel
-  // staircase: the fit circles at the data's accuracy); it then returns its best iterate.
-  int stall_iterations = 4;
-  double stall_relative_decrease = 1e-3;
-  double fp_eigenvalue_floor = 0.01;
 };
 
 struct MarkerErrors {

@@ -105,7 +105,7 @@ SimilarityTransform inverse(const SimilarityTransform& t) {
 // point on the template to T^-1 z: one search tree on the template serves every iteration.
 class SimilarityIcp {
  public:
-  SimilarityIcp(const Mesh& template_tets, const std::vector<FitPair>& landmarks,
+  SimilarityIcp(const Mesh& template_tets, const std::vector<MarkerPair>& landmarks,
                 const std::vector<Eigen::Vector3d>& targets)
       : surface_(template_tets), landmarks_(landmarks), targets_(targets) {
     surface_.update(as_position_vector(template_tets.vertices));
@@ -126,7 +126,7 @@ class SimilarityIcp {
         from.push_back(surface_.closest(to_template.apply(z)).closest);
         to.push_back(z);
       }
-      for (const FitPair& pair : landmarks_) {
+      for (const MarkerPair& pair : landmarks_) {
         from.push_back(pair.template_point);
         to.push_back(pair.target);
       }
@@ -145,13 +145,13 @@ class SimilarityIcp {
 
  private:
   SurfaceClosestPoints surface_;
-  const std::vector<FitPair>& landmarks_;
+  const std::vector<MarkerPair>& landmarks_;
   const std::vector<Eigen::Vector3d>& targets_;
 };
 
-std::vector<Eigen::Vector3d> landmark_side(const std::vector<FitPair>& landmarks, bool target) {
+std::vector<Eigen::Vector3d> landmark_side(const std::vector<MarkerPair>& landmarks, bool target) {
   std::vector<Eigen::Vector3d> points;
-  for (const FitPair& pair : landmarks) {
+  for (const MarkerPair& pair : landmarks) {
     points.push_back(target ? pair.target : pair.template_point);
   }
   return points;
@@ -160,7 +160,7 @@ std::vector<Eigen::Vector3d> landmark_side(const std::vector<FitPair>& landmarks
 }  // namespace
 
 SimilarityTransform align_template_to_markers(const Mesh& template_tets,
-                                              const std::vector<FitPair>& landmarks,
+                                              const std::vector<MarkerPair>& landmarks,
                                               const std::vector<Eigen::Vector3d>& icp_targets,
                                               const SimilarityAlignmentOptions& options) {
   if (!template_tets.has_tets()) {
@@ -168,8 +168,8 @@ SimilarityTransform align_template_to_markers(const Mesh& template_tets,
   }
   const std::vector<Eigen::Vector3d> landmark_points = landmark_side(landmarks, false);
   const std::vector<Eigen::Vector3d> landmark_targets = landmark_side(landmarks, true);
-  const bool from_landmarks = points_determine_rotation(landmark_points) &&
-                              points_determine_rotation(landmark_targets);
+  const bool from_landmarks =
+      points_determine_rotation(landmark_points) && points_determine_rotation(landmark_targets);
   const bool from_markers = points_determine_rotation(icp_targets);
   if (!from_landmarks && !from_markers) {
     throw std::invalid_argument(
@@ -178,8 +178,8 @@ SimilarityTransform align_template_to_markers(const Mesh& template_tets,
         " ICP markers cannot fix the template's rotation: give 3 or more landmarks, or ICP "
         "markers, that are not all on one line");
   }
-  const double size = std::sqrt(point_moments(from_markers ? icp_targets : landmark_targets)
-                                    .covariance.trace());
+  const double size =
+      std::sqrt(point_moments(from_markers ? icp_targets : landmark_targets).covariance.trace());
   const double rms_change = options.relative_rms_change * size;
 
   if (from_landmarks) {

@@ -4,7 +4,7 @@
 // line are given, else from the ICP markers alone (centroid, RMS radius and principal axes,
 // then similarity ICP against the template's boundary surface). It is also the "before" shape
 // of every fit report.
-#include "core/fit/plastic_fit.h"
+#include "core/types/markers.h"
 #include "core/geometry/similarity_transform.h"
 #include "core/types/mesh.h"
 
@@ -29,7 +29,7 @@ struct SimilarityAlignmentOptions {
 // are given, when the landmarks' best fit is a reflection (a mirrored scan), or for a template
 // without tets.
 SimilarityTransform align_template_to_markers(const Mesh& template_tets,
-                                              const std::vector<FitPair>& landmarks,
+                                              const std::vector<MarkerPair>& landmarks,
                                               const std::vector<Eigen::Vector3d>& icp_targets,
                                               const SimilarityAlignmentOptions& options = {});
 

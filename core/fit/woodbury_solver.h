@@ -2,7 +2,8 @@
 // Solves the Gauss-Newton system H y = h of paper §3.4 (Eq. 11-14), H = L^2 + Z^T Z, without
 // forming H: L is the 6m x 6m plastic-strain Laplacian (the scalar tet Laplacian Lsc per
 // component of s, weighted 1 or sqrt(2), see plastic_laplacian.h) and Z the dense marker rows
-// (3(q+r+t) x 6m, columns tet-major like s). Woodbury's identity with the invertible base
+// (one row per landmark and attachment coordinate and per ICP marker, x 6m, columns tet-major
+// like s). Woodbury's identity with the invertible base
 // B = L^2 - sum psi_i psi_i^T (Singular Lemma (iii)) and Zhat = [Z; Psi^T] needs only solves
 // with the grounded scalar Laplacian, factorized once per run, and one small dense matrix per
 // Gauss-Newton iteration. Iterative refinement with the implicit H recovers the digits the

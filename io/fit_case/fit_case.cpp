@@ -222,16 +222,10 @@ FitCase read_fit_case(const std::string& path) {
 }
 
 FitInput fit_input(const FitCase& fit_case, Mesh tet_mesh, Eigen::VectorXd initial_s) {
-  const auto pairs = [](const std::vector<MarkerPair>& markers) {
-    std::vector<FitPair> result;
-    result.reserve(markers.size());
-    for (const MarkerPair& m : markers) result.push_back({m.label, m.template_point, m.target});
-    return result;
-  };
   FitInput input;
   input.tet_mesh = std::move(tet_mesh);
-  input.landmarks = pairs(fit_case.markers.landmarks);
-  input.attachments = pairs(fit_case.markers.attachments);
+  input.landmarks = fit_case.markers.landmarks;
+  input.attachments = fit_case.markers.attachments;
   for (const MarkerPoint& m : fit_case.markers.icp) {
     input.icp_targets.push_back(m.position);
     input.icp_labels.push_back(m.label);

@@ -34,7 +34,7 @@ ordered_json kind_summary(const MarkerErrors& before, const MarkerErrors& after,
   return summary;
 }
 
-ordered_json pair_residuals(const std::vector<FitPair>& pairs, const std::vector<double>& before,
+ordered_json pair_residuals(const std::vector<MarkerPair>& pairs, const std::vector<double>& before,
                             const std::vector<double>& after) {
   ordered_json list = ordered_json::array();
   for (std::size_t i = 0; i < pairs.size(); ++i) {

@@ -24,8 +24,8 @@ Eigen::Vector3d kidney_map(const Eigen::Vector3d& p) {
   return turn * bent + Eigen::Vector3d(120, -40, 60);
 }
 
-std::vector<FitPair> extreme_landmarks(const Vertices& surface, const PointMap& truth) {
-  std::vector<FitPair> landmarks;
+std::vector<MarkerPair> extreme_landmarks(const Vertices& surface, const PointMap& truth) {
+  std::vector<MarkerPair> landmarks;
   const std::vector<Eigen::Vector3d> directions = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                                    {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   for (const Eigen::Vector3d& d : directions) {

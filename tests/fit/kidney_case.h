@@ -15,7 +15,7 @@ namespace pf::test {
 Eigen::Vector3d kidney_map(const Eigen::Vector3d& p);
 
 // The template's surface vertices farthest along ±x, ±y, ±z, paired with their truth.
-std::vector<FitPair> extreme_landmarks(const Vertices& surface, const PointMap& truth);
+std::vector<MarkerPair> extreme_landmarks(const Vertices& surface, const PointMap& truth);
 
 struct KidneyCase {
   Mesh template_mesh;  // tets of a sphere of radius 25 mm

@@ -121,9 +121,8 @@ TEST(SimilarityAlignment, ARigidMotionOfTheTargetsMovesTheAlignmentByThatMotion)
   }
   const SimilarityTransform fit = pf::align_template_to_markers(mesh, {}, targets);
   const SimilarityTransform moved_fit = pf::align_template_to_markers(mesh, {}, moved_targets);
-  const pf::Vertices expected =
-      (fit.apply(mesh.vertices) * motion_rotation.transpose()).rowwise() +
-      motion_translation.transpose();
+  const pf::Vertices expected = (fit.apply(mesh.vertices) * motion_rotation.transpose()).rowwise() +
+                                motion_translation.transpose();
   const double size = pf::bounding_box_diagonal(expected);
   EXPECT_LT((moved_fit.apply(mesh.vertices) - expected).rowwise().norm().maxCoeff(), 1e-6 * size);
 }
@@ -131,7 +130,7 @@ TEST(SimilarityAlignment, ARigidMotionOfTheTargetsMovesTheAlignmentByThatMotion)
 TEST(SimilarityAlignment, LandmarksAloneGiveTheirUmeyamaFit) {
   const pf::Mesh mesh = asymmetric_template();
   const SimilarityTransform truth = scan_pose();
-  std::vector<pf::FitPair> landmarks;
+  std::vector<pf::MarkerPair> landmarks;
   for (const Eigen::Vector3d& p :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(40, 0, 0), Eigen::Vector3d(0, 25, 15)}) {
     landmarks.push_back({"", p, truth.apply(p)});
@@ -145,7 +144,7 @@ TEST(SimilarityAlignment, LandmarksAloneGiveTheirUmeyamaFit) {
 TEST(SimilarityAlignment, RoughLandmarksAreRefinedByTheMarkers) {
   const pf::Mesh mesh = asymmetric_template();
   const SimilarityTransform truth = scan_pose();
-  std::vector<pf::FitPair> landmarks;
+  std::vector<pf::MarkerPair> landmarks;
   const Eigen::Vector3d errors[] = {{1.5, -1, 0.5}, {-1, 1, 1}, {0.5, 1.5, -1.5}, {-1, -1, 1}};
   const Eigen::Vector3d points[] = {{0, 0, 0}, {40, 0, 4}, {0, 25, 15}, {40, 40, 19}};
   for (int i = 0; i < 4; ++i) {
@@ -154,8 +153,8 @@ TEST(SimilarityAlignment, RoughLandmarksAreRefinedByTheMarkers) {
   const std::vector<Eigen::Vector3d> targets = surface_samples(mesh, truth, 300, 13);
   pf::SimilarityAlignmentOptions landmarks_only;
   landmarks_only.refine_with_icp = false;
-  const SimilarityTransform rough = pf::align_template_to_markers(mesh, landmarks, targets,
-                                                                  landmarks_only);
+  const SimilarityTransform rough =
+      pf::align_template_to_markers(mesh, landmarks, targets, landmarks_only);
   const SimilarityTransform refined = pf::align_template_to_markers(mesh, landmarks, targets);
   const pf::Vertices expected = truth.apply(mesh.vertices);
   const double rough_error = (rough.apply(mesh.vertices) - expected).rowwise().norm().maxCoeff();
@@ -167,7 +166,8 @@ TEST(SimilarityAlignment, RoughLandmarksAreRefinedByTheMarkers) {
 
 TEST(SimilarityAlignment, TooFewMarkersAreAClearError) {
   const pf::Mesh mesh = asymmetric_template();
-  const std::vector<pf::FitPair> two = {{"a", {0, 0, 0}, {1, 1, 1}}, {"b", {40, 0, 0}, {9, 9, 9}}};
+  const std::vector<pf::MarkerPair> two = {{"a", {0, 0, 0}, {1, 1, 1}},
+                                           {"b", {40, 0, 0}, {9, 9, 9}}};
   try {
     pf::align_template_to_markers(mesh, two, {});
     FAIL() << "expected an error";
@@ -180,7 +180,7 @@ TEST(SimilarityAlignment, TooFewMarkersAreAClearError) {
 
 TEST(SimilarityAlignment, MirroredLandmarksAreReportedAsAReflection) {
   const pf::Mesh mesh = asymmetric_template();
-  std::vector<pf::FitPair> landmarks;
+  std::vector<pf::MarkerPair> landmarks;
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(40, 0, 0),
                                    Eigen::Vector3d(0, 25, 0), Eigen::Vector3d(0, 0, 15)}) {
     landmarks.push_back({"", p, Eigen::Vector3d(-p.x(), p.y(), p.z())});

@@ -36,7 +36,7 @@ TEST(UnattachedFitCommand, FitsASphereToAKidneyFromAFolderWithoutAttachments) {
     icp.push_back({"icp " + std::to_string(icp.size() + 1), z, false});
   write_point_csv((case_dir / "icp.csv").string(), icp);
   std::vector<MarkerPair> landmarks;
-  for (const FitPair& l : test::extreme_landmarks(sphere.vertices, test::kidney_map))
+  for (const MarkerPair& l : test::extreme_landmarks(sphere.vertices, test::kidney_map))
     landmarks.push_back({l.label, l.template_point, l.target, false});
   write_pair_csv((case_dir / "landmarks.csv").string(), landmarks);
   const fs::path out = dir / "out";

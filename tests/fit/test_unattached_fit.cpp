@@ -93,7 +93,7 @@ TEST(UnattachedFit, TurnsASphereIntoAKidneyWithoutDriftOrSpin) {
 
 FitInput rigidly_moved(const FitInput& input, const RigidMotion& m) {
   FitInput moved = input;
-  for (FitPair& l : moved.landmarks) l.target = m.apply(l.target);
+  for (MarkerPair& l : moved.landmarks) l.target = m.apply(l.target);
   for (Eigen::Vector3d& z : moved.icp_targets) z = m.apply(z);
   return moved;
 }
@@ -159,7 +159,7 @@ void expect_no_drift_or_spin() {
   closest.update(as_position_vector(aligned));
   const MaterialPointEmbedder embedder(mesh);
   std::vector<MaterialPoint> d;
-  for (const FitPair& l : kidney().input.landmarks)
+  for (const MarkerPair& l : kidney().input.landmarks)
     d.push_back(embedder.embed(l.template_point).point);
   for (const Eigen::Vector3d& z : kidney().input.icp_targets) d.push_back(closest.closest(z).point);
   const RigidGauge gauge(d, mesh.tets, as_position_vector(mesh.vertices));
@@ -208,7 +208,7 @@ TEST(UnattachedFit, RefusesMarkersThatCannotFixTheRotation) {
 
 TEST(UnattachedFit, RefusesAMirroredScan) {
   FitInput mirrored = kidney().input;
-  for (FitPair& l : mirrored.landmarks) l.target.x() = -l.target.x();
+  for (MarkerPair& l : mirrored.landmarks) l.target.x() = -l.target.x();
   for (Eigen::Vector3d& z : mirrored.icp_targets) z.x() = -z.x();
   const std::string error = fit_error(mirrored);
   EXPECT_NE(error.find("mirror"), std::string::npos) << error;
