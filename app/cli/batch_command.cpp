@@ -11,13 +11,13 @@
 #include "app/fit_job/project_fit_case.h"
 #include "io/atomic_file.h"
 #include "io/project/project.h"
+#include "core/numerics/stopwatch.h"
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -143,7 +143,7 @@ void print_summary(const std::vector<OrganOutcome>& outcomes, const std::string&
 
 void run_batch(const BatchArgs& args) {
   if (args.jobs < 1) throw std::runtime_error("batch: -j needs a number of fits of at least 1");
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch start;
   const Project project = read_project(args.project);
   const std::vector<std::size_t> chosen = organs_to_fit(args, project);
   const std::string results =
@@ -178,11 +178,10 @@ void run_batch(const BatchArgs& args) {
     for (std::thread& t : threads) t.join();
   }
 
-  nlohmann::ordered_json summary = {
-      {"project", args.project},
-      {"jobs", workers},
-      {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
-      {"organs", nlohmann::ordered_json::array()}};
+  nlohmann::ordered_json summary = {{"project", args.project},
+                                    {"jobs", workers},
+                                    {"seconds", start.seconds()},
+                                    {"organs", nlohmann::ordered_json::array()}};
   for (const OrganOutcome& o : outcomes) summary["organs"].push_back(outcome_json(o));
   write_file_atomically(report, [&](std::ostream& out) { out << summary.dump(2) << '\n'; });
   print_summary(outcomes, report);

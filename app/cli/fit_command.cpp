@@ -14,6 +14,7 @@
 #include "app/fit_job/project_fit_case.h"
 #include "core/fit/plastic_fit.h"
 #include "core/geometry/embedded_surface.h"
+#include "core/numerics/stopwatch.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_case.h"
 #include "io/fit_case/fit_report.h"
@@ -22,7 +23,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -168,7 +168,7 @@ void run_fit(const FitArgs& args) {
 FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_dir,
                            const TetMeshOptions& mesh_options, const std::string& prefix,
                            const std::atomic<bool>* cancel) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch start;
   const FitOutputFiles files = prepare_fit_output_dir(output_dir);
   std::ostringstream notes;
   const FitInput input = load_fit_input(fit_case, mesh_options, notes);
@@ -198,8 +198,7 @@ FitJobSummary run_fit_case(const FitCase& fit_case, const std::string& output_di
       throw std::runtime_error(fit_case.path + ": " + e.what());
     }
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = start.seconds();
 
   CarriedSurface carried;
   if (high_resolution) {

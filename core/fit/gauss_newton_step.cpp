@@ -1,27 +1,13 @@
 #include "core/fit/gauss_newton_step.h"
 
+#include "core/numerics/stopwatch.h"
+
 #include <Eigen/QR>
 #include <tbb/parallel_for.h>
-
-#include <chrono>
 
 namespace pf {
 
 namespace {
-
-class Stopwatch {
- public:
-  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  Stopwatch(const Stopwatch&) = delete;
-  Stopwatch& operator=(const Stopwatch&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 // Identity rows and columns at the pinned coordinates.
 void pin_rows_and_columns(const std::vector<char>& is_pinned, SparseMatrixd& K) {
@@ -44,7 +30,7 @@ void EquilibriumLinearization::zero_pinned_rows(Dense& b) const {
 }
 
 bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& s) {
-  Stopwatch watch(timings_.factorization);
+  PhaseTimer watch(timings_.factorization);
   stiffness_ = solver_.total_hessian(x, s, HessianKind::exact);
   if (!solver_.pinned().empty()) pin_rows_and_columns(is_pinned_, stiffness_);
   // The symbolic analysis of the first call is kept: K's pattern is the mesh's.
@@ -55,7 +41,7 @@ bool EquilibriumLinearization::linearize(const Eigen::VectorXd& x, const Eigen::
 
 Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& rows) {
   if (!cholesky_.factorized()) throw std::logic_error("marker_jacobian: K is not factorized");
-  Stopwatch watch(timings_.z_solves);
+  PhaseTimer watch(timings_.z_solves);
   RowMajorMatrixXd y = RowMajorMatrixXd(rows.transpose());
   zero_pinned_rows(y);
   cholesky_.solve_rows_in_place(y);
@@ -75,7 +61,7 @@ Eigen::MatrixXd EquilibriumLinearization::marker_jacobian(const SparseMatrixd& r
 Eigen::MatrixXd EquilibriumLinearization::uniform_marker_jacobian(const SparseMatrixd& rows) {
   if (!cholesky_.factorized())
     throw std::logic_error("uniform_marker_jacobian: K is not factorized");
-  Stopwatch watch(timings_.z_solves);
+  PhaseTimer watch(timings_.z_solves);
   const SparseMatrixd& d = plastic_derivative_;
   Eigen::MatrixXd du = Eigen::MatrixXd::Zero(d.rows(), 6);
   for (Eigen::Index j = 0; j < d.cols(); ++j)
@@ -86,7 +72,7 @@ Eigen::MatrixXd EquilibriumLinearization::uniform_marker_jacobian(const SparseMa
 
 Eigen::VectorXd EquilibriumLinearization::shape_change(const Eigen::VectorXd& ds) {
   if (!cholesky_.factorized()) throw std::logic_error("shape_change: K is not factorized");
-  Stopwatch watch(timings_.shape_changes);
+  PhaseTimer watch(timings_.shape_changes);
   Eigen::VectorXd force_change = plastic_derivative_ * ds;
   zero_pinned_rows(force_change);
   return -cholesky_.solve(force_change);

@@ -15,11 +15,11 @@
 #include "core/fit/woodbury_solver.h"
 #include "core/geometry/surface_closest_point.h"
 #include "core/numerics/brent_minimizer.h"
+#include "core/numerics/stopwatch.h"
 
 #include <Eigen/SVD>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -38,12 +38,6 @@ double MarkerErrors::max(const std::vector<double>& e) const {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Which marker terms a stage optimizes.
 struct Stage {
@@ -119,7 +113,7 @@ class TemplateFit {
   }
 
   FitResult run() {
-    const Clock::time_point start = Clock::now();
+    const Stopwatch start;
     result_.settings = with_resolved_weights(settings_, weights_);
     result_.before = errors_at(start_x_);
     result_.alignment = alignment_;
@@ -135,9 +129,9 @@ class TemplateFit {
     if (!model_.non_positive_plastic_strains(s_).empty())
       throw std::invalid_argument("fit: the initial plastic strain has tets with det Fp <= 0");
     {
-      const Clock::time_point t = Clock::now();
+      const Stopwatch t;
       const EquilibriumResult eq = equilibrium(s_, start_x_);
-      line_search_seconds_ += seconds_since(t);
+      line_search_seconds_ += t.seconds();
       x_ = eq.x;
       if (!eq.converged) {
         result_.diverged = true;
@@ -146,9 +140,9 @@ class TemplateFit {
       }
     }
     for (const Stage& stage : result_.diverged ? std::vector<Stage>{} : stages(resume)) {
-      const Clock::time_point stage_start = Clock::now();
+      const Stopwatch stage_start;
       const bool go_on = run_stage(stage);
-      result_.stage_seconds.emplace_back(stage.name, seconds_since(stage_start));
+      result_.stage_seconds.emplace_back(stage.name, stage_start.seconds());
       if (!go_on) break;
     }
     if (result_.stop_reason.empty()) result_.stop_reason = "all stages converged";
@@ -157,7 +151,7 @@ class TemplateFit {
     result_.objective = objective_;
     result_.after = errors_at(x_);
     const LinearizationTimings& lt = linearization_->timings();
-    const double total = seconds_since(start);
+    const double total = start.seconds();
     const double known = lt.factorization + lt.z_solves + lt.shape_changes + woodbury_seconds_ +
                          line_search_seconds_ + closest_seconds_ + gauge_seconds_;
     result_.phase_seconds = {
@@ -249,7 +243,7 @@ class TemplateFit {
   // never raises the markers' energy: each moved point lies on the moved surface.
   void rigid_step(const Stage& stage) {
     if (stage.icp) update_closest_points(x_);
-    const Clock::time_point t = Clock::now();
+    const Stopwatch t;
     std::vector<Eigen::Vector3d> from, to;
     std::vector<double> weights;
     if (stage.landmark_weight > 0)
@@ -270,15 +264,15 @@ class TemplateFit {
       x_ = motion.apply(x_);
       frame_ = gauge_->frame_of(x_);
     }
-    gauge_seconds_ += seconds_since(t);
+    gauge_seconds_ += t.seconds();
   }
 
   bool cancelled() const { return cancel_ && cancel_->load(); }
 
   void update_closest_points(const Eigen::VectorXd& x) {
-    const Clock::time_point t = Clock::now();
+    const Stopwatch t;
     closest_.update(x);
-    closest_seconds_ += seconds_since(t);
+    closest_seconds_ += t.seconds();
   }
 
   std::vector<MarkerTerm> terms_of(const Stage& stage) {
@@ -318,7 +312,7 @@ class TemplateFit {
 
   // One Gauss–Newton iteration; returns false when the stage is over.
   bool iterate(const Stage& stage, int iteration, bool& go_on) {
-    const Clock::time_point start = Clock::now();
+    const Stopwatch start;
     const std::vector<MarkerTerm> terms = terms_of(stage);
     const Tetrahedra& tets = model_.tets();
     const double current = objective(terms, x_, s_);
@@ -336,9 +330,9 @@ class TemplateFit {
     // Z = R J_pinned − (R N)(G N)⁻¹ G J_pinned.
     std::optional<GaugeProjection> gauge;
     if (gauge_) {
-      const Clock::time_point t = Clock::now();
+      const Stopwatch t;
       gauge.emplace(gauge_->constraint_jacobian(x_, frame_), gauge_->nullspace(x_));
-      gauge_seconds_ += seconds_since(t);
+      gauge_seconds_ += t.seconds();
     }
     Eigen::VectorXd ds;
     if (stage.uniform) {
@@ -351,9 +345,9 @@ class TemplateFit {
       Eigen::MatrixXd z = linearization_->marker_jacobian(rows);
       if (gauge)
         gauge->correct_rows(rows, linearization_->marker_jacobian(gauge->constraint_jacobian()), z);
-      const Clock::time_point t = Clock::now();
+      const Stopwatch t;
       ds = gauss_newton_direction(woodbury_, std::move(z), s_, residuals).ds;
-      woodbury_seconds_ += seconds_since(t);
+      woodbury_seconds_ += t.seconds();
     }
     // A safeguard like a trust region: far from the markers (a poor start, a resume from an
     // early iterate) the linear model asks for changes of Fp by several units in a few tets,
@@ -371,12 +365,12 @@ class TemplateFit {
     std::map<double, Eigen::VectorXd> equilibria;
     const LineFunction along = [&](double eta) -> std::optional<double> {
       if (cancelled()) return std::nullopt;
-      const Clock::time_point t = Clock::now();
+      const Stopwatch t;
       const Eigen::VectorXd s = s_ + eta * ds;
       Eigen::VectorXd x0 = x_ + eta * dx;
       if (model_.has_inverted_tet(x0)) x0 = x_;
       EquilibriumResult eq = equilibrium(s, x0);
-      line_search_seconds_ += seconds_since(t);
+      line_search_seconds_ += t.seconds();
       if (!eq.converged) return std::nullopt;
       const double value = objective(terms, eq.x, s);
       equilibria[eta] = std::move(eq.x);
@@ -412,7 +406,7 @@ class TemplateFit {
     log.objective = objective_;
     log.errors = errors_at(x_);
     log.relinearized_objective = objective(terms_of(stage), x_, s_);
-    log.seconds = seconds_since(start);
+    log.seconds = start.seconds();
     result_.log.push_back(log);
     if (progress_) progress_(FitProgress{result_.log.back(), x_});
     if (cancelled()) {

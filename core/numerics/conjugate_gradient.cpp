@@ -1,6 +1,7 @@
 #include "core/numerics/conjugate_gradient.h"
 
-#include <chrono>
+#include "core/numerics/stopwatch.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -9,7 +10,7 @@ namespace pf {
 ConjugateGradientResult conjugate_gradient(
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply, const Eigen::VectorXd& h,
     double tolerance, int max_iterations) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   ConjugateGradientResult out;
   out.y = Eigen::VectorXd::Zero(h.size());
   const double h_norm = h.norm();
@@ -35,7 +36,7 @@ ConjugateGradientResult conjugate_gradient(
   }
   out.relative_residual = std::sqrt(rr) / h_norm;
   out.converged = out.relative_residual <= tolerance;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = watch.seconds();
   return out;
 }
 

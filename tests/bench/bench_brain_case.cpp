@@ -16,9 +16,9 @@
 #include "io/mesh/mesh_io.h"
 #include "io/volume/volume_reader.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -29,10 +29,9 @@ namespace {
 double median_seconds(const std::function<void()>& run) {
   std::vector<double> seconds;
   for (int r = 0; r < 3; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const pf::Stopwatch start;
     run();
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds.push_back(start.seconds());
   }
   std::sort(seconds.begin(), seconds.end());
   return seconds[1];

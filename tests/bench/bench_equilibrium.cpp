@@ -6,11 +6,11 @@
 #include "core/fem/plastic_strain.h"
 #include "spindle_case.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,9 +24,9 @@ using pf::bench::spindle_mesh;
 using pf::bench::tendon_attachments;
 
 double seconds_of(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
+  const pf::Stopwatch start;
   work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return start.seconds();
 }
 
 double median(std::vector<double> v) {

@@ -7,9 +7,9 @@
 #include "core/fit/plastic_fit.h"
 #include "core/geometry/material_point.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 #include "spindle_case.h"
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   std::printf("spindle: %d tets, %ld vertices, %zu attachments, %zu landmarks, %zu ICP markers\n",
               m, static_cast<long>(mesh.vertices.rows()), input.attachments.size(),
               input.landmarks.size(), input.icp_targets.size());
-  const auto start = std::chrono::steady_clock::now();
+  const pf::Stopwatch start;
   const std::clock_t cpu_start = std::clock();
   const pf::FitResult r = pf::fit_template(input, settings, [](const pf::FitProgress& p) {
     const pf::MarkerErrors& e = p.iteration.errors;
@@ -83,8 +83,7 @@ int main(int argc, char** argv) {
                 p.iteration.seconds);
     std::fflush(stdout);
   });
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total = start.seconds();
   // Process CPU time (all threads): on a machine shared with other jobs the wall time
   // overstates what the fit costs on idle cores.
   const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;

@@ -7,10 +7,10 @@
 // Usage: bench_separation [runs=3]
 #include "core/contact/contact_separation.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 #include "spindle_case.h"
 
 #include <algorithm>
-#include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -46,12 +46,11 @@ Row measure(int length_cells, int cross_cells, double overlap, int rings, int ru
   std::vector<double> seconds, cpu;
   Row row;
   for (int run = 0; run < runs; ++run) {
-    const auto start = std::chrono::steady_clock::now();
+    const pf::Stopwatch start;
     const std::clock_t cpu_start = std::clock();
     const pf::SeparationResult r = pf::separate_muscles({a, b}, {}, settings);
     cpu.push_back(static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds.push_back(start.seconds());
     const pf::PairSeparation& p = r.pairs[0];
     row.contact_triangles = p.before.first_triangles + p.before.second_triangles;
     row.depth = p.before.max_depth;

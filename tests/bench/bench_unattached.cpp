@@ -8,8 +8,8 @@
 
 #include "core/fit/plastic_fit.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
@@ -19,17 +19,16 @@ int main(int argc, char** argv) {
   const int markers = argc > 2 ? std::atoi(argv[2]) : 400;
   const int levels = argc > 3 ? std::atoi(argv[3]) : 4;
   std::printf("OpenBLAS kernels: %s\n", pf::openblas_core_name().c_str());
-  const auto build = std::chrono::steady_clock::now();
+  const pf::Stopwatch build;
   const pf::test::KidneyCase c = pf::test::kidney_case(levels, max_volume, markers, 3, 2.5);
   std::printf(
       "liver-sized case: %ld tets, %ld vertices, %zu landmarks, %zu ICP markers "
       "(meshed in %.1f s)\n",
       static_cast<long>(c.template_mesh.tets.rows()),
       static_cast<long>(c.template_mesh.vertices.rows()), c.input.landmarks.size(),
-      c.input.icp_targets.size(),
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - build).count());
+      c.input.icp_targets.size(), build.seconds());
   std::fflush(stdout);
-  const auto start = std::chrono::steady_clock::now();
+  const pf::Stopwatch start;
   const pf::FitResult r =
       pf::fit_template(c.input, pf::FitSettings{}, [](const pf::FitProgress& p) {
         const pf::MarkerErrors& e = p.iteration.errors;
@@ -41,8 +40,7 @@ int main(int argc, char** argv) {
             p.iteration.seconds);
         std::fflush(stdout);
       });
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total = start.seconds();
   std::printf("total %.1f s (%.2f min), %zu iterations, stop: %s, clamps %d\n", total, total / 60.0,
               r.log.size(), r.stop_reason.c_str(), r.clamp_events);
   for (const auto& [stage, seconds] : r.stage_seconds)

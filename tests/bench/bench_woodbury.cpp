@@ -13,10 +13,10 @@
 #include "core/meshing/box_tet_mesh.h"
 #include "core/numerics/conjugate_gradient.h"
 #include "core/numerics/openblas_kernels.h"
+#include "core/numerics/stopwatch.h"
 #include "tests/support/random_matrix.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,10 +33,10 @@ namespace {
 // the wall time overstates what the work costs on idle cores.
 double seconds_of(const std::function<void()>& work, double* cpu = nullptr) {
   const std::clock_t cpu_start = std::clock();
-  const auto start = std::chrono::steady_clock::now();
+  const pf::Stopwatch start;
   work();
   if (cpu) *cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return start.seconds();
 }
 
 double median(std::vector<double> v) {

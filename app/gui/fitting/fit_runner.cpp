@@ -1,6 +1,5 @@
 #include "app/gui/fitting/fit_runner.h"
-
-#include <chrono>
+#include "core/numerics/stopwatch.h"
 
 namespace pf {
 
@@ -27,7 +26,7 @@ bool FitRunner::start(std::shared_ptr<const FitInput> input, const FitSettings& 
   worker_.start(
       this,
       [this, input, fit_settings] {
-        const auto start_time = std::chrono::steady_clock::now();
+        const Stopwatch start_time;
         const auto progress = [this, &input](const FitProgress& p) {
           const Eigen::Index n = input->tet_mesh.vertices.rows();
           const Vertices shape = Eigen::Map<const Vertices>(p.x.data(), n, 3);
@@ -36,8 +35,7 @@ bool FitRunner::start(std::shared_ptr<const FitInput> input, const FitSettings& 
         };
         auto result =
             std::make_shared<FitResult>(fit_template(*input, fit_settings, progress, &cancel_));
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+        const double seconds = start_time.seconds();
         deliver_to(this, [this, result, seconds] { deliverResult(result, seconds); });
       },
       [this](const QString& message) {

@@ -1,8 +1,8 @@
 #include "app/gui/separation/separation_runner.h"
 
 #include "app/gui/separation/overlap_triangles.h"
+#include "core/numerics/stopwatch.h"
 
-#include <chrono>
 #include <sstream>
 
 namespace pf {
@@ -10,7 +10,7 @@ namespace {
 
 std::shared_ptr<SeparationOutcome> separate_and_write(const Project& project,
                                                       const SeparationSettings& settings) {
-  const auto start_time = std::chrono::steady_clock::now();
+  const Stopwatch start_time;
   auto outcome = std::make_shared<SeparationOutcome>();
   outcome->settings = settings;
   std::ostringstream notes;
@@ -39,8 +39,7 @@ std::shared_ptr<SeparationOutcome> separate_and_write(const Project& project,
   std::istringstream lines(notes.str());
   for (std::string line; std::getline(lines, line);)
     if (!line.empty()) outcome->notes.push_back(line);
-  outcome->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  outcome->seconds = start_time.seconds();
   return outcome;
 }
 
