@@ -12,16 +12,20 @@ add_executable(plasticfit-cli
   evaluate_command.cpp
   evaluation_inputs.cpp
   fit_command.cpp
+  fit_estimate_report.cpp
+  fit_task.cpp
   sigint_cancel.cpp
   info_command.cpp
   labelmap_command.cpp
   mesh_command.cpp
+  organs_command.cpp
   separate_command.cpp
   sample_boundary_command.cpp
   simulate_command.cpp
   surface_command.cpp
+  thread_limit.cpp
 )
 target_link_libraries(plasticfit-cli PRIVATE pf_core pf_fit_job pf_io_volume pf_io_mesh pf_io_markers
-  pf_io_case pf_io_project pf_mask_surface CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json pf_warnings)
+  pf_io_case pf_io_project pf_mask_surface CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} pf_warnings)
 install(TARGETS plasticfit-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(plasticfit-cli PRIVATE PLASTICFIT_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,7 @@
 // organ failed (bad input); 2: cancelled or diverged.
 #include "app/cli/commands.h"
 #include "app/cli/fit_run.h"
+#include "app/cli/fit_task.h"
 #include "app/cli/sigint_cancel.h"
 #include "app/fit_job/output_folder.h"
 #include "app/fit_job/project_fit_case.h"
@@ -41,9 +42,7 @@ struct BatchArgs {
 struct OrganOutcome {
   std::string organ;
   std::string output_dir;
-  std::string status = "not run";  // or fit_status(), or "failed"
-  std::string error;
-  FitJobSummary summary;
+  FitOutcome fit;
 };
 
 // Fits side by side each run their TBB loops on TBB's one shared worker pool, on top of their
@@ -77,35 +76,24 @@ void fit_organ(const BatchArgs& args, const Organ& organ, const std::atomic<bool
                OrganOutcome& outcome) {
   const std::string prefix = organ.name + ": ";
   try {
-    outcome.summary = run_fit_case(organ_fit_case(args.project, organ), outcome.output_dir,
-                                   args.mesh_options, prefix, cancel);
-    outcome.status = outcome.summary.status;
-  } catch (const std::exception& e) {
-    outcome.status = "failed";
-    outcome.error = e.what();
-    std::cerr << prefix + "failed: " + outcome.error + "\n";
+    outcome.fit = run_fit_task(
+        outcome.output_dir, [&] { return organ_fit_case(args.project, organ); },
+        args.mesh_options, prefix, cancel);
+  } catch (const std::exception& e) {  // the organ's folder cannot be used
+    outcome.fit.status = "failed";
+    outcome.fit.error = e.what();
   }
+  if (outcome.fit.status == "failed") std::cerr << prefix + "failed: " + outcome.fit.error + "\n";
 }
 
-bool has_run(const OrganOutcome& o) { return o.status != "failed" && o.status != "not run"; }
+bool has_run(const OrganOutcome& o) {
+  return o.fit.status != "failed" && o.fit.status != "not run";
+}
 
 nlohmann::ordered_json outcome_json(const OrganOutcome& o) {
-  nlohmann::ordered_json item = {{"name", o.organ}, {"status", o.status}, {"output", o.output_dir}};
-  if (!o.error.empty()) item["error"] = o.error;
-  if (!has_run(o)) return item;
-  const MarkerErrors& e = o.summary.after;
-  item["report"] = o.summary.files.report;
-  item["iterations"] = o.summary.iterations;
-  item["stop_reason"] = o.summary.stop_reason;
-  item["seconds"] = o.summary.seconds;
-  const auto errors = [&](const char* name, const std::vector<double>& values) {
-    if (values.empty()) return;
-    item[std::string(name) + "_mean_mm"] = e.mean(values);
-    item[std::string(name) + "_max_mm"] = e.max(values);
-  };
-  errors("icp", e.icp);
-  errors("landmarks", e.landmarks);
-  errors("attachments", e.attachments);
+  nlohmann::ordered_json item = {{"name", o.organ}, {"output", o.output_dir}};
+  item.update(fit_outcome_json(o.fit));
+  if (has_run(o)) item["report"] = o.fit.summary.files.report;
   return item;
 }
 
@@ -121,7 +109,7 @@ void print_summary(const std::vector<OrganOutcome>& outcomes, const std::string&
   for (const OrganOutcome& o : outcomes) {
     std::string iterations = "-", errors = "-", seconds = "-";
     if (has_run(o)) {
-      const MarkerErrors& e = o.summary.after;
+      const MarkerErrors& e = o.fit.summary.after;
       const std::vector<double>& shown = e.icp.empty() ? e.landmarks : e.icp;
       char text[64];
       if (!shown.empty()) {
@@ -129,14 +117,14 @@ void print_summary(const std::vector<OrganOutcome>& outcomes, const std::string&
                       e.mean(shown), e.max(shown));
         errors = text;
       }
-      std::snprintf(text, sizeof text, "%.1f", o.summary.seconds);
+      std::snprintf(text, sizeof text, "%.1f", o.fit.summary.seconds);
       seconds = text;
-      iterations = std::to_string(o.summary.iterations);
+      iterations = std::to_string(o.fit.summary.iterations);
     }
     std::snprintf(line, sizeof line, "%-*s  %-9s  %10s  %24s  %8s\n", width, o.organ.c_str(),
-                  o.status.c_str(), iterations.c_str(), errors.c_str(), seconds.c_str());
+                  o.fit.status.c_str(), iterations.c_str(), errors.c_str(), seconds.c_str());
     std::cout << line;
-    if (!o.error.empty()) std::cout << "  " << o.error << '\n';
+    if (!o.fit.error.empty()) std::cout << "  " << o.fit.error << '\n';
   }
   std::cout << "summary in " << report << '\n';
 }
@@ -188,7 +176,7 @@ void run_batch(const BatchArgs& args) {
 
   const auto any = [&](std::initializer_list<const char*> statuses) {
     return std::any_of(outcomes.begin(), outcomes.end(), [&](const OrganOutcome& o) {
-      return std::find(statuses.begin(), statuses.end(), o.status) != statuses.end();
+      return std::find(statuses.begin(), statuses.end(), o.fit.status) != statuses.end();
     });
   };
   if (any({"failed"})) throw CLI::RuntimeError(1);

@@ -29,6 +29,11 @@ void add_separate_command(CLI::App& app);
 // `batch PROJECT [-j N] [-o OUTDIR]`: every organ of a project fitted on its own, N at a time,
 // with a summary report. Exit code 1 when an organ failed, 2 when cancelled or diverged.
 void add_batch_command(CLI::App& app);
+
+// `organs PROJECT [--json]`: a project's organs (with --json their results folders, input files
+// and the project's fixed bones), for workflows that expand a project into per-organ tasks.
+void add_organs_command(CLI::App& app);
+
 // `labelmap SURFACE --like SCAN -o OUT.nii.gz`: a closed surface as a label map on a scan's grid.
 void add_labelmap_command(CLI::App& app);
 

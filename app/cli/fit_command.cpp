@@ -5,8 +5,11 @@
 // stops at the next safe point and writes the best result so far; so does a diverging fit.
 // Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result written).
 #include "app/cli/commands.h"
+#include "app/cli/fit_estimate_report.h"
 #include "app/cli/fit_run.h"
+#include "app/cli/fit_task.h"
 #include "app/cli/sigint_cancel.h"
+#include "app/cli/thread_limit.h"
 #include "app/fit_job/fit_input_loading.h"
 #include "app/fit_job/fit_outputs.h"
 #include "app/fit_job/high_resolution_surface.h"
@@ -40,6 +43,9 @@ struct FitArgs {
   std::string organ;
   std::string output_dir;
   TetMeshOptions mesh_options;
+  int threads = 0;  // 0: all cores
+  bool estimate = false;
+  bool json = false;
 };
 
 // One line per iteration on stderr and one JSON line in fit.log, flushed as it happens so a
@@ -105,43 +111,59 @@ void print_prefixed(const std::string& prefix, const std::string& text) {
   std::cerr << out;
 }
 
-// The case and the output folder the command line names: a case (folder or JSON file) with -o,
-// or one organ of a project, with -o or its folder under the project's results.
-std::pair<FitCase, std::string> fit_job_of(const FitArgs& args) {
+// The project organ the command line names (--organ, needed when there are several).
+const Organ& project_organ(const FitArgs& args, const Project& project) {
+  if (args.organ.empty() && project.organs.size() != 1) {
+    std::string names;
+    for (const Organ& o : project.organs) names += (names.empty() ? "" : ", ") + o.name;
+    throw std::runtime_error(args.case_path + ": name the organ to fit with --organ NAME (" +
+                             (names.empty() ? "the project has no organs" : names) + ")");
+  }
+  try {
+    return args.organ.empty() ? project.organs.front() : project.organ(args.organ);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(args.case_path + ": " + e.what());
+  }
+}
+
+// The case the command line names: a case (folder or JSON file), or one organ of a project.
+FitCase fit_case_of(const FitArgs& args) {
   if (is_project_file(args.case_path)) {
     const Project project = read_project(args.case_path);
-    if (args.organ.empty() && project.organs.size() != 1) {
-      std::string names;
-      for (const Organ& o : project.organs) names += (names.empty() ? "" : ", ") + o.name;
-      throw std::runtime_error(args.case_path + ": name the organ to fit with --organ NAME (" +
-                               (names.empty() ? "the project has no organs" : names) + ")");
-    }
-    const Organ* organ = &project.organs.front();
-    try {
-      if (!args.organ.empty()) organ = &project.organ(args.organ);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(args.case_path + ": " + e.what());
-    }
-    const auto index = static_cast<std::size_t>(organ - project.organs.data());
-    const std::string output_dir =
-        args.output_dir.empty()
-            ? organ_output_dirs(default_results_dir(args.case_path), project)[index]
-            : args.output_dir;
-    return {organ_fit_case(args.case_path, *organ), output_dir};
+    return organ_fit_case(args.case_path, project_organ(args, project));
   }
   if (!args.organ.empty()) {
     throw std::runtime_error(args.case_path + ": --organ is for projects (" + kProjectExtension +
                              " files), not cases");
   }
-  if (args.output_dir.empty()) {
+  return read_fit_case(args.case_path);
+}
+
+// -o, or for a project organ its folder under the project's results.
+std::string output_dir_of(const FitArgs& args) {
+  if (!args.output_dir.empty()) return args.output_dir;
+  if (!is_project_file(args.case_path)) {
     throw std::runtime_error(args.case_path + ": a case needs an output folder (-o OUTDIR)");
   }
-  return {read_fit_case(args.case_path), args.output_dir};
+  const Project project = read_project(args.case_path);
+  const auto index =
+      static_cast<std::size_t>(&project_organ(args, project) - project.organs.data());
+  return organ_output_dirs(default_results_dir(args.case_path), project)[index];
 }
 
 void run_fit(const FitArgs& args) {
-  const auto [fit_case, output_dir] = fit_job_of(args);
-  const FitJobSummary summary = run_fit_case(fit_case, output_dir, args.mesh_options, "", nullptr);
+  const ThreadLimit threads(args.threads);
+  if (args.estimate) {
+    print_fit_estimate(fit_case_of(args), args.mesh_options, args.json, std::cout);
+    return;
+  }
+  // With -o the folder is known before the case is read, so a case that cannot be read is a
+  // failed task like any other, its outcome in fit.log (what a cohort workflow reads).
+  const std::string output_dir = output_dir_of(args);
+  const FitOutcome outcome = run_fit_task(
+      output_dir, [&] { return fit_case_of(args); }, args.mesh_options, "", nullptr);
+  if (outcome.status == "failed") throw std::runtime_error(outcome.error);
+  const FitJobSummary& summary = outcome.summary;
   const MarkerErrors& after = summary.after;
   std::cout << summary.files.surface << ": " << summary.iterations << " iterations in "
             << summary.seconds << " s (" << summary.stop_reason << ")";
@@ -236,6 +258,13 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--min-ratio", args->mesh_options.min_ratio,
                   "Surface template: radius-edge ratio bound of the quality refinement (0: none)")
       ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads the fit may use (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--estimate", args->estimate,
+                "Print the fit's expected peak memory and time from its mesh and marker counts "
+                "instead of fitting (meshes a surface template to count its tets)");
+  cmd->add_flag("--json", args->json, "With --estimate: as one JSON object");
   cmd->callback([args] { run_fit(*args); });
 }
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   pf::cli::add_info_command(app);
   pf::cli::add_labelmap_command(app);
   pf::cli::add_mesh_command(app);
+  pf::cli::add_organs_command(app);
   pf::cli::add_separate_command(app);
   pf::cli::add_sample_boundary_command(app);
   pf::cli::add_simulate_command(app);

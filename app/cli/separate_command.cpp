@@ -1,9 +1,12 @@
-// `separate MESH_A MESH_B [MESH_C ...] [--fixed BONE]... -o OUTDIR`: removes the overlaps between
-// fitted muscles and against fixed bones (paper §4.1.4), writing every muscle as
-// OUTDIR/<name>.obj (its input surface's vertex order and faces) and .vtu, and report.json.
+// `separate MESH_A [MESH_B ...] [--fixed BONE]... [--name NAME]... -o OUTDIR`: removes the
+// overlaps between fitted muscles and against fixed bones (paper §4.1.4), writing every muscle
+// as OUTDIR/<name>.obj (its input surface's vertex order and faces) and .vtu, and report.json.
+// A muscle's name is its file's base name, or the --name given for it (fit results are all
+// called result.vtu); one muscle needs a bone to be separated from.
 #include "app/cli/commands.h"
 #include "app/fit_job/muscle_separation.h"
 #include "app/fit_job/output_folder.h"
+#include "io/project/project.h"
 
 #include <filesystem>
 #include <iostream>
@@ -19,6 +22,7 @@ namespace {
 
 struct SeparateArgs {
   std::vector<std::string> muscles;
+  std::vector<std::string> names;  // empty: the files' base names
   std::vector<std::string> bones;
   std::string output_dir;
   SeparationSettings settings;
@@ -29,10 +33,20 @@ std::string base_name(const std::string& path) {
 }
 
 void run_separate(const SeparateArgs& args) {
+  if (!args.names.empty() && args.names.size() != args.muscles.size()) {
+    throw std::runtime_error("separate: " + std::to_string(args.names.size()) + " --name for " +
+                             std::to_string(args.muscles.size()) +
+                             " muscles: give one per muscle, in their order, or none");
+  }
+  if (args.muscles.size() < 2 && args.bones.empty()) {
+    throw std::runtime_error("separate: one muscle has nothing to be separated from: give "
+                             "another muscle or a --fixed bone");
+  }
   std::vector<std::string> names;
   std::set<std::string> seen;
-  for (const std::string& path : args.muscles) {
-    names.push_back(base_name(path));
+  for (std::size_t i = 0; i < args.muscles.size(); ++i) {
+    names.push_back(args.names.empty() ? base_name(args.muscles[i])
+                                       : organ_file_stem(args.names[i]));
     if (!seen.insert(names.back()).second) {
       throw std::runtime_error("two muscles are named " + names.back() +
                                ": their outputs would overwrite each other; rename one");
@@ -81,8 +95,11 @@ void add_separate_command(CLI::App& app) {
                   "Muscles in processing order: tet meshes (.vtu, .vtk, .node, .veg) or closed "
                   "surfaces, which are tetrahedralized first")
       ->required()
-      ->expected(2, -1);
+      ->expected(1, -1);
   cmd->add_option("--fixed", args->bones, "A bone (closed surface) that does not move; repeatable");
+  cmd->add_option("--name", args->names,
+                  "Name of a muscle, one per muscle in their order (default: the file's base "
+                  "name); its outputs are <name>.obj and .vtu");
   cmd->add_option("--rings", args->settings.rings, "Rings of tets around the overlap that may move")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -3,6 +3,7 @@
 # result files with the report, a project's organs as fit jobs, and the overlap removal between
 # fitted organs (`separate`).
 add_library(pf_fit_job STATIC
+  fit_estimate.cpp
   fit_input_loading.cpp
   fit_outputs.cpp
   high_resolution_surface.cpp

@@ -44,6 +44,10 @@ SeparationBone read_fixed_bone(const std::string& name, const std::string& path)
   return {name, path, surface};
 }
 
+const std::string& fixed_bone_mesh(const Bone& bone) {
+  return bone.patient_mesh.empty() ? bone.mesh : bone.patient_mesh;
+}
+
 SeparationInput project_separation_input(const Project& project, std::ostream& notes) {
   SeparationInput input;
   for (const Organ& organ : project.organs) {
@@ -60,8 +64,7 @@ SeparationInput project_separation_input(const Project& project, std::ostream& n
       notes << bone.name << ": not a fixed bone, left out\n";
       continue;
     }
-    input.bones.push_back(
-        read_fixed_bone(bone.name, bone.patient_mesh.empty() ? bone.mesh : bone.patient_mesh));
+    input.bones.push_back(read_fixed_bone(bone.name, fixed_bone_mesh(bone)));
   }
   return input;
 }

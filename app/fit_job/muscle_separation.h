@@ -39,6 +39,10 @@ SeparationMuscle read_separation_muscle(const std::string& name, const std::stri
 // surface is flipped. Throws pf::FileError naming `path` for an open or non-manifold surface.
 SeparationBone read_fixed_bone(const std::string& name, const std::string& path);
 
+// The surface a fixed bone is separated against: the patient's bone when the project has it,
+// else the bone's mesh.
+const std::string& fixed_bone_mesh(const Bone& bone);
+
 // A project's organs that have a fit result (its tet mesh, else its surface), in project order,
 // and its fixed bones (the patient's bone when the project has it, else the bone mesh). Organs
 // without a result and bones that may move are left out, with a line each on `notes`.

@@ -15,3 +15,8 @@ target_link_libraries(bench_brain_case PRIVATE pf_core pf_io_volume pf_io_mesh p
   pf_warnings)
 target_compile_definitions(bench_brain_case PRIVATE PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}")
+add_executable(bench_estimate bench_estimate.cpp)
+target_link_libraries(bench_estimate PRIVATE pf_test_stretched_box nlohmann_json::nlohmann_json
+  pf_warnings)
+target_compile_definitions(bench_estimate PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
+add_dependencies(bench_estimate plasticfit-cli)

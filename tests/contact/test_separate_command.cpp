@@ -149,5 +149,53 @@ TEST(SeparateCommand, NamesTheFileThatCannotBeUsed) {
   EXPECT_NE(absent.err.find(missing), std::string::npos) << absent.err;
 }
 
+// Fit results are all called result.vtu, each in its organ's folder: --name names them.
+TEST(SeparateCommand, NamesMusclesAsToldAndTakesOneMuscleWithABone) {
+  const Mesh a = test::spindle_at({0, 0, 0}, kLengthCells, kCrossCells);
+  const Mesh b = test::spindle_at({0, 0, 40.0}, kLengthCells, kCrossCells);
+  const std::string a_path = (test_folder() / "flexor" / "result.vtu").string();
+  const std::string b_path = (test_folder() / "lumbrical" / "result.vtu").string();
+  fs::create_directories(test_folder() / "flexor");
+  fs::create_directories(test_folder() / "lumbrical");
+  write_mesh(a_path, a);
+  write_mesh(b_path, b);
+  const fs::path out = test::absent_path("out");
+
+  const test::CliRun same = run_cli({"separate", a_path, b_path, "-o", out.string()});
+  EXPECT_EQ(same.exit_code, 1);
+  EXPECT_NE(same.err.find("two muscles are named result"), std::string::npos) << same.err;
+
+  const test::CliRun named = run_cli({"separate", a_path, b_path, "--name", "flexor", "--name",
+                                      "lumbrical brevis", "-o", out.string()});
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_TRUE(read_mesh((out / "flexor.vtu").string()).vertices == a.vertices);
+  EXPECT_TRUE(read_mesh((out / "lumbrical_brevis.vtu").string()).vertices == b.vertices);
+  EXPECT_EQ(read_report(out)["muscles"][1]["name"], "lumbrical_brevis");
+
+  const test::CliRun counted =
+      run_cli({"separate", a_path, b_path, "--name", "flexor", "-o", out.string()});
+  EXPECT_EQ(counted.exit_code, 1);
+  EXPECT_NE(counted.err.find("1 --name for 2 muscles"), std::string::npos) << counted.err;
+
+  const test::CliRun alone = run_cli({"separate", a_path, "-o", out.string()});
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_NE(alone.err.find("one muscle has nothing to be separated from"), std::string::npos)
+      << alone.err;
+
+  // A bone clear of the muscle: checked, nothing moves.
+  Mesh bone = test::icosphere(2, 3.0);
+  bone.vertices.col(1).array() += 30.0;
+  const std::string bone_path = test::write_obj_text(test_folder() / "bone.obj", bone).string();
+  const fs::path with_bone = test::absent_path("with_bone");
+  const test::CliRun one = run_cli({"separate", a_path, "--name", "flexor", "--fixed", bone_path,
+                                    "-o", with_bone.string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_TRUE(read_mesh((with_bone / "flexor.vtu").string()).vertices == a.vertices);
+  const nlohmann::json report = read_report(with_bone);
+  EXPECT_TRUE(report["separated"].get<bool>());
+  ASSERT_EQ(report["pairs"].size(), 1u);
+  EXPECT_TRUE(report["pairs"][0]["against_bone"].get<bool>());
+}
+
 }  // namespace
 }  // namespace pf

@@ -12,5 +12,5 @@ pf_add_gtest(test_fit_command
 
 pf_add_gtest(test_batch_command
   SOURCES test_batch_command.cpp
-  LIBS pf_io_project pf_io_mesh nlohmann_json::nlohmann_json pf_test_support
+  LIBS pf_io_project pf_io_mesh nlohmann_json::nlohmann_json pf_test_stretched_box
   LABELS fit_job cli)

@@ -5,12 +5,13 @@
 #include "io/mesh/mesh_io.h"
 #include "io/project/project.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/stretched_box.h"
 #include "tests/support/test_files.h"
-#include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -22,54 +23,7 @@ using test::CliRun;
 using test::fresh_folder;
 using test::read_text;
 using test::run_cli;
-
-// A box of `length` x 10 x 10 mm starting at x = `x0`, meant to become `stretch` times longer.
-struct StretchedBox {
-  double x0, length, stretch;
-
-  Eigen::Vector3d target(const Eigen::Vector3d& p) const {
-    return {x0 + stretch * (p.x() - x0), p.y(), p.z()};
-  }
-
-  Mesh surface(double spacing) const {
-    const Eigen::Vector3d size(length, 10, 10);
-    Mesh box = test::box_surface(size, (size / spacing).array().round().cast<int>());
-    box.vertices.col(0).array() += x0;
-    return box;
-  }
-
-  // Attachments on both ends, ICP markers on the four long faces of the stretched box.
-  MarkerSet markers() const {
-    MarkerSet markers;
-    for (const double x : {x0, x0 + length}) {
-      for (const double y : {2.5, 7.5}) {
-        for (const double z : {2.5, 7.5}) {
-          const Eigen::Vector3d p(x, y, z);
-          markers.attachments.push_back(
-              {"end " + std::to_string(markers.attachments.size() + 1), p, target(p), false});
-        }
-      }
-    }
-    for (int i = 1; i <= 5; ++i) {
-      const double x = x0 + stretch * length * i / 6.0;
-      for (const double t : {3.0, 7.0}) {
-        for (const Eigen::Vector3d& p : {Eigen::Vector3d(x, 0, t), Eigen::Vector3d(x, 10, t),
-                                         Eigen::Vector3d(x, t, 0), Eigen::Vector3d(x, t, 10)}) {
-          markers.icp.push_back({"icp " + std::to_string(markers.icp.size() + 1), p, false});
-        }
-      }
-    }
-    return markers;
-  }
-
-  double mean_error(const Mesh& result, const Mesh& rest) const {
-    double sum = 0.0;
-    for (Eigen::Index v = 0; v < rest.vertices.rows(); ++v) {
-      sum += (result.vertices.row(v).transpose() - target(rest.vertices.row(v).transpose())).norm();
-    }
-    return sum / static_cast<double>(rest.vertices.rows());
-  }
-};
+using test::StretchedBox;
 
 const StretchedBox kLong{0, 20, 1.25};
 const StretchedBox kShort{40, 12, 0.9};
@@ -184,6 +138,52 @@ TEST(BatchCommand, CtrlCStopsAllFitsAndWritesWhatFinished) {
   EXPECT_EQ(report["organs"][2]["status"], "not run");
   EXPECT_FALSE(fs::exists(dir / "results" / "second" / "result.obj"));
   EXPECT_NE(run.out.find("not run"), std::string::npos) << run.out;
+}
+
+// `organs`: what a cohort workflow expands a project into, one task per organ.
+TEST(OrgansCommand, ListsTheOrgansTheirFoldersInputsAndTheFixedBones) {
+  const fs::path dir = fresh_folder("organs");
+  Project project;
+  project.organs = {box_organ("long box", kLong, dir), box_organ("short box", kShort, dir)};
+  project.organs[1].high_resolution_surface = project.organs[1].template_path;
+  Bone humerus{"humerus", (dir / "humerus.obj").string(), (dir / "humerus_patient.obj").string()};
+  Bone radius{"radius", (dir / "radius.obj").string(), "", false};
+  for (const std::string& file : {humerus.mesh, humerus.patient_mesh, radius.mesh})
+    write_mesh(file, kShort.surface(5.0));
+  project.bones = {humerus, radius};
+  const std::string file = (dir / "arm.plasticfit").string();
+  save_project(file, project);
+
+  const CliRun names = run_cli({"organs", file});
+  ASSERT_EQ(names.exit_code, 0) << names.err;
+  EXPECT_EQ(names.out, "long box\nshort box\n");
+
+  const CliRun json = run_cli({"organs", "--json", file});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json listing = nlohmann::json::parse(json.out);
+  EXPECT_EQ(listing["project"], file);
+  ASSERT_EQ(listing["organs"].size(), 2u);
+  const Project saved = read_project(file);
+  for (int i : {0, 1}) {
+    const nlohmann::json& organ = listing["organs"][i];
+    EXPECT_EQ(organ["name"], saved.organs[i].name);
+    EXPECT_EQ(organ["folder"], i == 0 ? "long_box" : "short_box");
+    const std::vector<std::string> inputs = organ["inputs"];
+    EXPECT_EQ(inputs.front(), file);
+    for (const std::string& input : {saved.organs[i].template_path,
+                                     saved.organs[i].marker_files.icp,
+                                     saved.organs[i].marker_files.attachments}) {
+      EXPECT_NE(std::find(inputs.begin(), inputs.end(), input), inputs.end()) << input;
+    }
+  }
+  ASSERT_EQ(listing["fixed_bones"].size(), 1u) << "the radius may move";
+  EXPECT_EQ(listing["fixed_bones"][0]["name"], "humerus");
+  EXPECT_EQ(listing["fixed_bones"][0]["mesh"], humerus.patient_mesh);
+
+  const std::string broken = test::write_text(dir / "broken.plasticfit", "{\"format\": 1}");
+  const CliRun bad = run_cli({"organs", broken});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(broken), std::string::npos) << bad.err;
 }
 
 }  // namespace

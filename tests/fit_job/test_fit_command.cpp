@@ -80,6 +80,13 @@ double mean_distance_to_stretched(const Vertices& result, const Vertices& rest) 
   return sum / static_cast<double>(rest.rows());
 }
 
+std::vector<nlohmann::json> log_lines(const fs::path& log) {
+  std::istringstream text(read_text(log));
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(text, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
 TEST(FitCommand, FitsAStretchedBoxFromAFolderCase) {
   const fs::path dir = fresh_folder("cli_box");
   const fs::path case_dir = dir / "case";
@@ -131,15 +138,16 @@ TEST(FitCommand, FitsAStretchedBoxFromAFolderCase) {
   EXPECT_TRUE(((stretches.col(0) - stretches.col(1)).array() >= 0).all());
   EXPECT_TRUE(((stretches.col(1) - stretches.col(2)).array() >= 0).all());
 
-  std::istringstream log(read_text(out / "fit.log"));
-  std::string line;
-  int lines = 0;
-  while (std::getline(log, line)) {
-    const nlohmann::json entry = nlohmann::json::parse(line);
+  // One line per iteration, then how the fit ended.
+  const std::vector<nlohmann::json> lines = log_lines(out / "fit.log");
+  ASSERT_EQ(lines.size(), report["iterations"].get<std::size_t>() + 1);
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    const nlohmann::json& entry = lines[i];
     EXPECT_TRUE(entry.contains("stage") && entry.contains("objective") && entry.contains("eta"));
-    ++lines;
   }
-  EXPECT_EQ(lines, report["iterations"].get<int>());
+  EXPECT_EQ(lines.back()["status"], "finished");
+  EXPECT_EQ(lines.back()["iterations"], report["iterations"]);
+  EXPECT_EQ(lines.back()["icp_max_mm"], icp["max_after_mm"]);
 }
 
 TEST(FitCommand, CarriesAHighResolutionSurfaceWithItsUvs) {
@@ -242,6 +250,101 @@ TEST(FitCommand, ABrokenCaseExitsWithOneAndNamesTheFile) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find(icp), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
+  // The task's outcome, for a workflow that summarizes its tasks.
+  const std::vector<nlohmann::json> lines = log_lines(dir / "out" / "fit.log");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]["status"], "failed");
+  EXPECT_NE(lines[0]["error"].get<std::string>().find(icp), std::string::npos) << lines[0];
+}
+
+// A rerun into the folder of a finished fit that then fails must not leave the old report
+// saying "finished" beside the failure: a task counts as finished by its report.json.
+TEST(FitCommand, ARerunThatFailsLeavesNoReportOfTheRunBefore) {
+  const fs::path dir = fresh_folder("cli_rerun");
+  write_mesh((dir / "template.obj").string(), box_surface(5.0));
+  write_markers(dir);
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(run_cli({"fit", dir.string(), "-o", out}).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir / "out" / "report.json"));
+  Mesh open = box_surface(5.0);
+  open.triangles.conservativeResize(open.triangles.rows() - 1, 3);
+  write_mesh((dir / "template.obj").string(), open);
+
+  const CliRun rerun = run_cli({"fit", dir.string(), "-o", out});
+  EXPECT_EQ(rerun.exit_code, 1) << rerun.err;
+  EXPECT_NE(rerun.err.find((dir / "template.obj").string()), std::string::npos) << rerun.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
+  const std::vector<nlohmann::json> lines = log_lines(dir / "out" / "fit.log");
+  ASSERT_EQ(lines.size(), 1u) << "the previous run's iterations are gone";
+  EXPECT_EQ(lines[0]["status"], "failed");
+}
+
+// The fit a cohort workflow runs with one thread per task: deterministic, so a rerun or a run
+// on a cluster node gives the same result file.
+TEST(FitCommand, OneThreadGivesTheSameResultEachRun) {
+  const fs::path dir = fresh_folder("cli_threads");
+  write_mesh((dir / "template.obj").string(), box_surface(2.5));
+  write_markers(dir);
+  for (const char* out : {"first", "second"}) {
+    const CliRun run = run_cli({"fit", dir.string(), "-o", (dir / out).string(), "--threads", "1"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  const std::string first = read_text(dir / "first" / "result.obj");
+  EXPECT_FALSE(first.empty());
+  EXPECT_EQ(first, read_text(dir / "second" / "result.obj"));
+}
+
+nlohmann::json estimate_of(const std::vector<std::string>& args) {
+  const CliRun run = run_cli(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return nlohmann::json::parse(run.out);
+}
+
+TEST(FitEstimate, CountsWhatTheFitWillUseAndGrowsWithTheMesh) {
+  const fs::path dir = fresh_folder("estimate");
+  write_mesh((dir / "template.obj").string(), box_surface(2.5));
+  write_markers(dir);
+  const nlohmann::json coarse = estimate_of({"fit", "--estimate", "--json", dir.string()});
+  EXPECT_EQ(coarse["icp_markers"], 48);
+  EXPECT_EQ(coarse["attachments"], 10);
+  EXPECT_EQ(coarse["landmarks"], 0);
+  EXPECT_EQ(coarse["marker_rows"], 3 * 10 + 48);
+  EXPECT_EQ(coarse["stages"], 3) << "uniform, attachments, attachments + ICP markers";
+  EXPECT_EQ(coarse["max_iterations_per_stage"], FitSettings{}.max_iterations_per_stage);
+  EXPECT_GT(coarse["peak_memory_mb"].get<double>(), 0.0);
+  EXPECT_GT(coarse["seconds_min"].get<double>(), 0.0);
+  EXPECT_GT(coarse["seconds_max"].get<double>(), coarse["seconds_min"].get<double>());
+
+  // The tets are those the fit meshes.
+  ASSERT_EQ(run_cli({"fit", dir.string(), "-o", (dir / "out").string()}).exit_code, 0);
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir / "out" / "report.json"));
+  EXPECT_EQ(coarse["tets"], report["mesh"]["tets"]);
+  EXPECT_EQ(coarse["vertices"], report["mesh"]["vertices"]);
+
+  const nlohmann::json fine =
+      estimate_of({"fit", "--estimate", "--json", "--max-volume", "0.5", dir.string()});
+  EXPECT_GT(fine["tets"].get<int>(), 2 * coarse["tets"].get<int>());
+  EXPECT_GT(fine["peak_memory_mb"].get<double>(), coarse["peak_memory_mb"].get<double>());
+  EXPECT_GT(fine["seconds_max"].get<double>(), coarse["seconds_max"].get<double>());
+
+  const CliRun text = run_cli({"fit", "--estimate", dir.string()});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find(std::to_string(coarse["tets"].get<int>()) + " tets"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("peak memory: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("time on one core: "), std::string::npos) << text.out;
+  EXPECT_FALSE(fs::exists(dir / "result.obj")) << "an estimate fits nothing";
+}
+
+TEST(FitEstimate, ABrokenCaseNamesTheFile) {
+  const fs::path dir = fresh_folder("estimate_broken");
+  Mesh open = box_surface(5.0);
+  open.triangles.conservativeResize(open.triangles.rows() - 1, 3);
+  write_mesh((dir / "template.obj").string(), open);
+  write_markers(dir);
+  const CliRun run = run_cli({"fit", "--estimate", dir.string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find((dir / "template.obj").string()), std::string::npos) << run.err;
 }
 
 }  // namespace

@@ -11,3 +11,8 @@ target_compile_definitions(pf_test_support PRIVATE
   PLASTICFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
 add_dependencies(pf_test_support plasticfit-cli)
+
+# The stretched-box fit case with a known answer (fit, batch and cohort tests, bench_estimate).
+add_library(pf_test_stretched_box STATIC stretched_box.cpp)
+target_link_libraries(pf_test_stretched_box
+  PUBLIC pf_test_support pf_core PRIVATE pf_io_mesh pf_io_markers pf_warnings)
