@@ -75,6 +75,7 @@ if(PLASTICFIT_BUILD_GUI)
     COMMENT "Opening PlasticFit on the demo case")
 endif()
 add_subdirectory(resources)
+add_subdirectory(workflow)
 add_subdirectory(packaging)
 
 if(PLASTICFIT_BUILD_TESTS OR PLASTICFIT_FUZZ)

@@ -14,6 +14,8 @@ set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+# The cohort workflow (share/plasticfit/workflow) runs with Snakemake, locally or on Slurm.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "snakemake, slurm-client")
 set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE "amd64")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)

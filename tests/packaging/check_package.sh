@@ -20,7 +20,10 @@ for path in ./usr/bin/plasticfit ./usr/bin/plasticfit-cli \
     ./usr/share/metainfo/org.plasticfit.PlasticFit.metainfo.xml \
     ./usr/share/icons/hicolor/scalable/apps/plasticfit.svg \
     ./usr/share/plasticfit/demo/scan.nii.gz ./usr/share/plasticfit/demo/brain_template.obj \
-    ./usr/share/plasticfit/demo/NOTICE.md; do
+    ./usr/share/plasticfit/demo/NOTICE.md ./usr/share/plasticfit/workflow/Snakefile \
+    ./usr/share/plasticfit/workflow/cohort.py \
+    ./usr/share/plasticfit/workflow/profiles/slurm/config.yaml \
+    ./usr/share/plasticfit/workflow/profiles/slurm/status.py; do
   grep -q " $path\$" <<<"$contents" || fail "$deb lacks $path"
 done
 
