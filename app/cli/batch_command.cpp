@@ -77,8 +77,8 @@ void fit_organ(const BatchArgs& args, const Organ& organ, const std::atomic<bool
   const std::string prefix = organ.name + ": ";
   try {
     outcome.fit = run_fit_task(
-        outcome.output_dir, [&] { return organ_fit_case(args.project, organ); },
-        args.mesh_options, prefix, cancel);
+        outcome.output_dir, [&] { return organ_fit_case(args.project, organ); }, args.mesh_options,
+        prefix, cancel);
   } catch (const std::exception& e) {  // the organ's folder cannot be used
     outcome.fit.status = "failed";
     outcome.fit.error = e.what();

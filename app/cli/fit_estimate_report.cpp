@@ -44,8 +44,7 @@ void print_fit_estimate(const FitCase& fit_case, const TetMeshOptions& mesh_opti
   out << fit_case.path << ": " << size.tets << " tets, " << size.vertices << " vertices; "
       << size.landmarks << " landmarks, " << size.icp_markers << " ICP markers, "
       << size.attachments << " attachments (" << size.marker_rows() << " marker rows); "
-      << size.stages << " stages of at most " << size.max_iterations_per_stage
-      << " iterations\n"
+      << size.stages << " stages of at most " << size.max_iterations_per_stage << " iterations\n"
       << "peak memory: " << std::ceil(estimate.peak_memory_mb) << " MB\n"
       << std::setprecision(2) << "time on one core: " << low << " to " << high
       << " s (loading the template took " << load_seconds << " s)\n";

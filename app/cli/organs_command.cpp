@@ -25,8 +25,9 @@ struct OrgansArgs {
 
 nlohmann::ordered_json organ_inputs(const std::string& project_file, const Organ& organ) {
   nlohmann::ordered_json inputs = {project_file, organ.template_path};
-  for (const std::string* file : {&organ.marker_files.landmarks, &organ.marker_files.icp,
-                                  &organ.marker_files.attachments, &organ.high_resolution_surface}) {
+  for (const std::string* file :
+       {&organ.marker_files.landmarks, &organ.marker_files.icp, &organ.marker_files.attachments,
+        &organ.high_resolution_surface}) {
     if (!file->empty()) inputs.push_back(*file);
   }
   return inputs;

@@ -39,8 +39,9 @@ void run_separate(const SeparateArgs& args) {
                              " muscles: give one per muscle, in their order, or none");
   }
   if (args.muscles.size() < 2 && args.bones.empty()) {
-    throw std::runtime_error("separate: one muscle has nothing to be separated from: give "
-                             "another muscle or a --fixed bone");
+    throw std::runtime_error(
+        "separate: one muscle has nothing to be separated from: give "
+        "another muscle or a --fixed bone");
   }
   std::vector<std::string> names;
   std::set<std::string> seen;

@@ -46,8 +46,7 @@ FitEstimate estimate_fit(const FitSize& size) {
   const double m = static_cast<double>(size.tets);
   const double z_entries = static_cast<double>(size.marker_rows()) * 6.0 * m;
   FitEstimate estimate;
-  estimate.peak_memory_mb =
-      kMemoryMargin * (kBaseMb + kZCopies * z_entries * 8e-6 + kMbPerTet * m);
+  estimate.peak_memory_mb = kMemoryMargin * (kBaseMb + kZCopies * z_entries * 8e-6 + kMbPerTet * m);
   const double iteration = kSecondsPerZEntry * z_entries + kSecondsPerTet * m;
   estimate.seconds_min = kFastest * (kSetupSeconds + size.stages * iteration);
   estimate.seconds_max =

@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
   const fs::path root = fs::temp_directory_path() / ("bench_estimate-" + std::to_string(getpid()));
   const pf::test::StretchedBox box{0, 20, 1.25};
 
-  std::printf("%8s %6s %5s | %8s %8s %8s | %8s %8s %14s\n", "tets", "rows", "iter", "MB",
-              "est. MB", "s", "s/iter", "est. s", "est. range s");
+  std::printf("%8s %6s %5s | %8s %8s | %8s %8s %14s\n", "tets", "rows", "iter", "MB", "est. MB",
+              "s", "s/iter", "est. range s");
   // Rows of the least-squares problems: memory = [1, Z MB, m] c, and fit seconds (without
   // loading the template) = [1, iterations x Z entries, iterations x m] c.
   std::vector<Eigen::RowVector3d> memory_rows, time_rows;
@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
       const fs::path dir = root / ("v" + std::to_string(volume) + "_s" + std::to_string(count));
       box.write_case(dir / "case", 2.0, static_cast<int>(count));
       const std::string v = std::to_string(volume);
-      const ChildRun estimate_run = run({cli, "fit", "--estimate", "--json", "--max-volume", v,
-                                         (dir / "case").string()},
-                                        dir / "estimate.json");
+      const ChildRun estimate_run =
+          run({cli, "fit", "--estimate", "--json", "--max-volume", v, (dir / "case").string()},
+              dir / "estimate.json");
       const ChildRun fit = run({cli, "fit", (dir / "case").string(), "-o", (dir / "out").string(),
                                 "--max-volume", v, "--threads", "1"},
                                dir / "fit.txt");
@@ -115,9 +115,9 @@ int main(int argc, char** argv) {
                           fit.peak_mb <= estimate["peak_memory_mb"].get<double>();
       out_of_range += inside ? 0 : 1;
       ++runs;
-      std::printf("%8.0f %6.0f %5.0f | %8.1f %8.0f %8.2f | %8.3f %8s %6.1f-%-7.1f%s\n", m, rows,
+      std::printf("%8.0f %6.0f %5.0f | %8.1f %8.0f | %8.2f %8.3f %6.1f-%-7.1f%s\n", m, rows,
                   iterations, fit.peak_mb, estimate["peak_memory_mb"].get<double>(), fit.seconds,
-                  (fit.seconds - load) / iterations, "", low, high, inside ? "" : "  outside");
+                  (fit.seconds - load) / iterations, low, high, inside ? "" : "  outside");
       std::fflush(stdout);
     }
   }

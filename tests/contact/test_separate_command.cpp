@@ -187,8 +187,8 @@ TEST(SeparateCommand, NamesMusclesAsToldAndTakesOneMuscleWithABone) {
   bone.vertices.col(1).array() += 30.0;
   const std::string bone_path = test::write_obj_text(test_folder() / "bone.obj", bone).string();
   const fs::path with_bone = test::absent_path("with_bone");
-  const test::CliRun one = run_cli({"separate", a_path, "--name", "flexor", "--fixed", bone_path,
-                                    "-o", with_bone.string()});
+  const test::CliRun one = run_cli(
+      {"separate", a_path, "--name", "flexor", "--fixed", bone_path, "-o", with_bone.string()});
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_TRUE(read_mesh((with_bone / "flexor.vtu").string()).vertices == a.vertices);
   const nlohmann::json report = read_report(with_bone);

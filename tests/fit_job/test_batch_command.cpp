@@ -170,9 +170,9 @@ TEST(OrgansCommand, ListsTheOrgansTheirFoldersInputsAndTheFixedBones) {
     EXPECT_EQ(organ["folder"], i == 0 ? "long_box" : "short_box");
     const std::vector<std::string> inputs = organ["inputs"];
     EXPECT_EQ(inputs.front(), file);
-    for (const std::string& input : {saved.organs[i].template_path,
-                                     saved.organs[i].marker_files.icp,
-                                     saved.organs[i].marker_files.attachments}) {
+    for (const std::string& input :
+         {saved.organs[i].template_path, saved.organs[i].marker_files.icp,
+          saved.organs[i].marker_files.attachments}) {
       EXPECT_NE(std::find(inputs.begin(), inputs.end(), input), inputs.end()) << input;
     }
   }

@@ -59,8 +59,8 @@ void StretchedBox::write_case(const std::filesystem::path& dir, double spacing, 
   write_pair_csv((dir / "attachments.csv").string(), set.attachments);
   write_point_csv((dir / "icp.csv").string(), set.icp);
   if (max_iterations_per_stage > 0) {
-    write_text(dir / "plasticfit.json",
-               "{\"max_iterations_per_stage\": " + std::to_string(max_iterations_per_stage) + "}\n");
+    write_text(dir / "plasticfit.json", "{\"max_iterations_per_stage\": " +
+                                            std::to_string(max_iterations_per_stage) + "}\n");
   }
 }
 
