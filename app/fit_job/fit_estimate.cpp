@@ -6,9 +6,10 @@ namespace {
 
 // Calibrated by bench_estimate on 12 fits of 1 900 to 20 600 tets with 56 to 344 marker rows
 // (one thread, on a shared 2-core machine under the load of other builds), whose least squares
-// gave peak MB = 35-38 + 0.96-1.15 x (MB of one Z) + 0.0113 x tets and seconds per iteration =
-// 4-10e-8 x (entries of Z) + 1.0-1.6e-4 x tets; the memory bound below was above all 12 peaks
-// (by 10-20 %), and all 12 times fell inside the range.
+// gave peak MB = 35-38 + 0.96-1.16 x (MB of one Z) + 0.011 x tets and seconds per iteration =
+// 4-10e-8 x (entries of Z) + 1.0-1.6e-4 x tets. A check run with these constants (bench_estimate
+// 2,0.5,0.2,0.1 4,16,40: 12 fits, the machine busier, 4-7x slower) found every peak 10-20 %
+// below the memory bound and every time inside the range.
 constexpr double kBaseMb = 40.0;
 constexpr double kZCopies = 1.2;     // Z-sized dense matrices alive at the peak
 constexpr double kMbPerTet = 0.012;  // mesh, factors, per-tet state
