@@ -98,7 +98,7 @@ def main():
         if absent:
             print(f"skipped Slurm: {', '.join(absent)} not installed")
         else:
-            cluster = slurm_cluster.SlurmCluster(os.path.join(folder, "cluster"))
+            cluster = slurm_cluster.SlurmCluster(tempfile.mkdtemp(prefix="pf-slurm-"))
             try:
                 cluster.start()
                 slurm = os.path.join(folder, "slurm")
@@ -116,6 +116,7 @@ def main():
                                              f"{count} meshes")
             finally:
                 cluster.stop()
+                shutil.rmtree(cluster.folder, ignore_errors=True)
     shutil.rmtree(folder, ignore_errors=True)
     sys.exit(0 if good else 1)
 

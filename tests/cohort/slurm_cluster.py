@@ -1,7 +1,8 @@
 """A single-node Slurm cluster in a temporary folder, for tests: munged with its key and socket
 there, slurmctld and one slurmd on localhost on free ports, the node's CPUs and RealMemory as
 `slurmd -C` reports them, proctrack/linuxproc and task/none (no cgroups), no accounting.
-Clients find it through SLURM_CONF, which env() sets. Needs slurm-wlm and munge; missing() says
+Clients find it through SLURM_CONF, which env() sets. The folder's path must be short: munge's
+socket lives there, and a Unix socket's path has at most 107 characters. Needs slurm-wlm and munge; missing() says
 which program is absent. Started as the user it runs as (root in CI, which Slurm allows)."""
 import getpass
 import os
@@ -47,7 +48,9 @@ class SlurmCluster:
         return env
 
     def _run(self, *args):
-        subprocess.run(args, check=True, env=self.env(), capture_output=True, text=True)
+        run = subprocess.run(args, env=self.env(), capture_output=True, text=True)
+        if run.returncode != 0:
+            raise RuntimeError(f"{args[0]} failed: {run.stderr.strip() or run.stdout.strip()}")
 
     def start(self):
         munge = os.path.join(self.folder, "munge")

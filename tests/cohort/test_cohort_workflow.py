@@ -10,6 +10,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import unittest
 
@@ -262,7 +263,10 @@ class SlurmWorkflow(unittest.TestCase):
             raise unittest.SkipTest(f"{', '.join(absent)} not installed: the single-node Slurm "
                                     "needs slurm-wlm and munge (.ci/cluster-packages.txt)")
         self.folder = fresh_folder(self)
-        self.cluster = slurm_cluster.SlurmCluster(os.path.join(self.folder, "cluster"))
+        # Short, for munge's socket: the test's own folder may be too deep.
+        cluster_folder = tempfile.mkdtemp(prefix="pf-slurm-")
+        self.addCleanup(shutil.rmtree, cluster_folder, ignore_errors=True)
+        self.cluster = slurm_cluster.SlurmCluster(cluster_folder)
         self.addCleanup(self.cluster.stop)
         self.cluster.start()
 
