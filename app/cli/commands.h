@@ -19,7 +19,8 @@ void add_simulate_command(CLI::App& app);
 
 // `fit CASE -o OUTDIR` (or `fit PROJECT --organ NAME`): fit a template (attached or not) to a
 // case's markers; result meshes, report.json and fit.log in OUTDIR. Exit code 2 when cancelled
-// (Ctrl-C) or diverged, result written.
+// (Ctrl-C) or diverged, result written. `fit --estimate CASE [--json]`: the fit's expected peak
+// memory and time range instead; `--threads N` limits the fit's threads.
 void add_fit_command(CLI::App& app);
 
 // `separate MESH_A MESH_B [MESH_C ...] [--fixed BONE]... [--rings K] -o OUTDIR`: removes the

@@ -3,7 +3,8 @@
 // the case's attachments (paper §3.3–3.4), or, without attachments, un-attached from a
 // similarity alignment to the markers (§3.5–3.7), which is then the report's "before". Ctrl-C
 // stops at the next safe point and writes the best result so far; so does a diverging fit.
-// Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result written).
+// Exit code 0: finished; 1: bad input; 2: cancelled or diverged (result written). Each fit runs
+// as a rerunnable task (fit_task.h). `fit --estimate` prints what the fit would need instead.
 #include "app/cli/commands.h"
 #include "app/cli/fit_estimate_report.h"
 #include "app/cli/fit_run.h"
@@ -261,10 +262,11 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Threads the fit may use (0: all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--estimate", args->estimate,
-                "Print the fit's expected peak memory and time from its mesh and marker counts "
-                "instead of fitting (meshes a surface template to count its tets)");
-  cmd->add_flag("--json", args->json, "With --estimate: as one JSON object");
+  CLI::Option* estimate =
+      cmd->add_flag("--estimate", args->estimate,
+                    "Print the fit's expected peak memory and time from its mesh and marker counts "
+                    "instead of fitting (meshes a surface template to count its tets)");
+  cmd->add_flag("--json", args->json, "With --estimate: as one JSON object")->needs(estimate);
   cmd->callback([args] { run_fit(*args); });
 }
 
