@@ -19,7 +19,8 @@ void add_simulate_command(CLI::App& app);
 
 // `fit CASE -o OUTDIR` (or `fit PROJECT --organ NAME`): fit a template (attached or not) to a
 // case's markers; result meshes, report.json and fit.log in OUTDIR. Exit code 2 when cancelled
-// (Ctrl-C) or diverged, result written.
+// (Ctrl-C) or diverged, result written. `fit --estimate CASE [--json]`: the fit's expected peak
+// memory and time range instead; `--threads N` limits the fit's threads.
 void add_fit_command(CLI::App& app);
 
 // `separate MESH_A MESH_B [MESH_C ...] [--fixed BONE]... [--rings K] -o OUTDIR`: removes the
@@ -29,6 +30,11 @@ void add_separate_command(CLI::App& app);
 // `batch PROJECT [-j N] [-o OUTDIR]`: every organ of a project fitted on its own, N at a time,
 // with a summary report. Exit code 1 when an organ failed, 2 when cancelled or diverged.
 void add_batch_command(CLI::App& app);
+
+// `organs PROJECT [--json]`: a project's organs (with --json their results folders, input files
+// and the project's fixed bones), for workflows that expand a project into per-organ tasks.
+void add_organs_command(CLI::App& app);
+
 // `labelmap SURFACE --like SCAN -o OUT.nii.gz`: a closed surface as a label map on a scan's grid.
 void add_labelmap_command(CLI::App& app);
 
