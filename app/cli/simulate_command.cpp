@@ -32,7 +32,7 @@ namespace pf::cli {
 
 namespace {
 
-// DESIGN.md "Units": only c_att / E matters; 10 mm per point met markers to <= 0.005 mm.
+// docs/design.md "Units": only c_att / E matters; 10 mm per point met markers to <= 0.005 mm.
 constexpr double kAttachmentStiffnessPerYoungsModulus = 10.0;
 
 struct SimulateArgs {

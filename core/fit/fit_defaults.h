@@ -1,6 +1,6 @@
 #pragma once
 // Default weights of the fit scaled by the template, so organs from 2 to 30 cm and
-// meshes of a few hundred to ~100k tets need no tuning (DESIGN.md "Units").
+// meshes of a few hundred to ~100k tets need no tuning (docs/design.md "Units").
 //
 // Why this scaling: s is dimensionless and Lsc has integer entries, so for a smooth plastic
 // strain field with curvature |Δs| ~ 1/size² on tets of edge h ~ size m^(-1/3),

@@ -3,7 +3,7 @@
 namespace pf {
 
 struct FitSettings {
-  // Weights relative to |L s|^2, per marker (DESIGN.md "Units": in mm with E = 1). Zero or
+  // Weights relative to |L s|^2, per marker (docs/design.md "Units": in mm with E = 1). Zero or
   // negative means "derive from the template's size" (so organs of 2–30 cm need no tuning).
   double alpha = 0;                 // landmarks and ICP markers
   double beta = 0;                  // attachment energy in the objective

@@ -35,10 +35,10 @@ struct LineSearchResult {
   bool decreased = false;  // minimum.value < the current objective
 };
 
-// DESIGN.md's policy: evaluate eta = 1 and accept it whenever it lowers the objective below
-// `current_value` (no sufficient-decrease test: that made late iterations much slower); only
-// otherwise run Brent on (0, 1). f may cache the equilibria it computes: the result says which
-// eta to keep. When nothing decreases, the best eta found is still returned with
+// docs/design.md "Line-search policy": evaluate eta = 1 and accept it whenever it lowers the
+// objective below `current_value` (no sufficient-decrease test: that made late iterations much
+// slower); only otherwise run Brent on (0, 1). f may cache the equilibria it computes: the result
+// says which eta to keep. When nothing decreases, the best eta found is still returned with
 // decreased = false (the caller stops: the step is too small to make progress).
 LineSearchResult line_search_step(const LineFunction& f, double current_value,
                                   const BrentOptions& options = {});

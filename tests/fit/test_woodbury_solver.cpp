@@ -20,7 +20,7 @@ namespace {
 using test::gaussian_matrix;
 
 // Marker rows shaped like sqrt(c) A_k J (c = 1e3 for landmarks and ICP markers, 10 for
-// attachments, DESIGN.md's values in mm): a marker's sensitivity to the plastic
+// attachments, the values in mm of docs/design.md "Units"): a marker's sensitivity to the plastic
 // strain is a smooth field over the tets (J integrates strain along the body) of size
 // ~ organ size / tet count, here random quadratics of the tet centroids plus 1 % noise.
 Eigen::MatrixXd realistic_marker_rows(Eigen::Index rows, const Mesh& mesh, unsigned seed,
