@@ -1,5 +1,6 @@
 # core/fem: the stable neo-Hookean material, the plastically deformed tet and its derivatives,
-# the elastic model, attachment springs, the equilibrium solver.
+# the elastic model and its sparsity patterns, attachment springs, the equilibrium solver, the
+# 3-2-1 pin, the Fp clamp and the principal stretches.
 pf_add_gtest(test_fem
   SOURCES
     fem_test_support.cpp
@@ -9,5 +10,9 @@ pf_add_gtest(test_fem
     test_attachment_springs.cpp
     test_tet_mesh_check.cpp
     test_equilibrium_solver.cpp
+    test_tet_block_pattern.cpp
+    test_rigid_pin.cpp
+    test_fp_clamp.cpp
+    test_principal_stretches.cpp
   LIBS pf_core
   LABELS fem)
