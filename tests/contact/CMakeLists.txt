@@ -1,7 +1,8 @@
 # core/contact: interpenetration removal between muscles and against bones (paper §4.1.4), in
 # the engine, the CLI and a project's fit job.
 pf_add_gtest(test_contact
-  SOURCES separation_cases.cpp test_contact_separation.cpp
+  SOURCES separation_cases.cpp test_contact_region.cpp test_contact_separation.cpp
+    test_penetration_detection.cpp
   LIBS pf_core pf_test_support
   LABELS contact)
 pf_add_gtest(test_separate_cli

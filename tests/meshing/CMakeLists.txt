@@ -1,6 +1,6 @@
-# core/meshing: TetGen meshes of closed surfaces, box meshes.
+# core/meshing: TetGen meshes of closed surfaces, isotropic remeshing, box meshes.
 pf_add_gtest(test_meshing
-  SOURCES test_box_tet_mesh.cpp test_tet_mesher.cpp
+  SOURCES test_box_tet_mesh.cpp test_isotropic_remesh.cpp test_tet_mesher.cpp
   LIBS pf_core pf_test_support
   LABELS meshing)
 
