@@ -43,8 +43,11 @@ TEST(FpClamp, RaisesOnlyTheEigenvaluesBelowTheFloor) {
   EXPECT_EQ(s.segment<6>(12), before.segment<6>(12));
   const Eigen::Matrix3d expected = q * Eigen::Vector3d(2.0, 0.5, 0.01).asDiagonal() * q.transpose();
   EXPECT_LT((plastic_strain_matrix(s.segment<6>(6)) - expected).norm(), 1e-12);
-  // A second clamp finds nothing left to do.
-  EXPECT_EQ(clamp_plastic_strain_eigenvalues(s, 0.01), 0);
+  // A second clamp changes nothing but round-off (an eigenvalue at the floor may come back
+  // a hair below it).
+  const Eigen::VectorXd once = s;
+  clamp_plastic_strain_eigenvalues(s, 0.01);
+  EXPECT_LT((s - once).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(FpClamp, ReportsEveryTetItChanges) {
