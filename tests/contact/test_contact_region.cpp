@@ -1,6 +1,8 @@
 // The part of a muscle a contact solve may move: rings of tets grown from the contact vertices
-// (each ring the tets sharing a vertex with the last), and the vertices free to move (all their
-// tets in the region) rather than held by the rest of the mesh.
+// (each ring the tets sharing a vertex with the last), checked ring by ring against the
+// definition, and the vertices free to move (all their tets in the region) rather than held by
+// the rest of the mesh, on a bar whose answer is known (the spindle case and negative rings:
+// test_contact_separation.cpp).
 #include "core/contact/contact_region.h"
 
 #include "core/meshing/box_tet_mesh.h"
@@ -79,10 +81,10 @@ TEST(ContactRegion, TriangleVerticesAreSortedAndUnique) {
   EXPECT_EQ(triangle_vertices(triangles, {}), std::vector<int>{});
 }
 
-TEST(ContactRegion, RefusesNegativeRingsAndUnknownVertices) {
+TEST(ContactRegion, RefusesAnUnknownVertex) {
   const Mesh mesh = bar();
   const TetNeighbourhoods neighbourhoods(mesh.tets, static_cast<int>(mesh.vertices.rows()));
-  EXPECT_THROW(neighbourhoods.grown_region({0}, -1), std::invalid_argument);
+  EXPECT_THROW(neighbourhoods.grown_region({-1}, 1), std::invalid_argument);
   EXPECT_THROW(neighbourhoods.grown_region({static_cast<int>(mesh.vertices.rows())}, 1),
                std::invalid_argument);
 }

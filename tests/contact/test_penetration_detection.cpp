@@ -1,6 +1,7 @@
-// Where two closed surfaces overlap: point-in-volume and closest points on a sphere, and a
-// sphere pushed 5 mm into another: the vertices inside, the triangles touching them, and how
-// deep the deepest one reaches (mm).
+// Where two closed surfaces overlap: point-in-volume, closest points and normals on a sphere,
+// and for a sphere pushed 5 mm into another exactly the vertices within the other sphere and
+// every triangle they touch (the depth, spheres apart and open surfaces:
+// test_contact_separation.cpp).
 #include "core/contact/penetration_detection.h"
 
 #include "tests/support/test_surfaces.h"
@@ -8,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace pf {
 namespace {
@@ -36,38 +36,27 @@ TEST(PenetrationDetection, InsideOutsideAndClosestPointsOfASphere) {
   EXPECT_FALSE(surface.intersects({20, 0, 0}, {30, 0, 0}, {20, 10, 0}));
 }
 
-TEST(PenetrationDetection, ASpherePushedIntoAnother) {
+TEST(PenetrationDetection, ListsTheVerticesInsideTheOtherSphereAndTheirTriangles) {
   const Mesh a = sphere_at(15.0);  // reaches x = 5, 5 mm into the sphere at the origin
   const Mesh b = sphere_at(0.0);
   const Penetration p =
       penetration_into(a.vertices, a.triangles, ClosedSurface(b.vertices, b.triangles));
   ASSERT_FALSE(p.vertices.empty());
-  EXPECT_NEAR(p.max_depth, 5.0, 0.5);  // the deepest vertex lies near, not at, x = 5
   for (int v = 0; v < a.vertices.rows(); ++v) {
     const double r = a.vertices.row(v).norm();  // distance from b's centre
     const bool listed = std::binary_search(p.vertices.begin(), p.vertices.end(), v);
-    if (r < kRadius - 0.2) EXPECT_TRUE(listed) << v;
-    if (r > kRadius) EXPECT_FALSE(listed) << v;  // b's polyhedron lies inside its sphere
+    if (r < kRadius - 0.2) {
+      EXPECT_TRUE(listed) << v;
+    }
+    if (r > kRadius) {
+      EXPECT_FALSE(listed) << v;  // b's polyhedron lies inside its sphere
+    }
   }
   for (int t = 0; t < a.triangles.rows(); ++t)
     for (int k = 0; k < 3; ++k)
-      if (std::binary_search(p.vertices.begin(), p.vertices.end(), a.triangles(t, k)))
+      if (std::binary_search(p.vertices.begin(), p.vertices.end(), a.triangles(t, k))) {
         EXPECT_TRUE(std::binary_search(p.triangles.begin(), p.triangles.end(), t)) << t;
-}
-
-TEST(PenetrationDetection, SpheresApartDoNotOverlap) {
-  const Mesh a = sphere_at(25.0), b = sphere_at(0.0);
-  const Penetration p =
-      penetration_into(a.vertices, a.triangles, ClosedSurface(b.vertices, b.triangles));
-  EXPECT_TRUE(p.vertices.empty());
-  EXPECT_TRUE(p.triangles.empty());
-  EXPECT_EQ(p.max_depth, 0.0);
-}
-
-TEST(PenetrationDetection, AnOpenSurfaceHasNoInside) {
-  Mesh s = sphere_at(0.0);
-  s.triangles.conservativeResize(s.triangles.rows() - 1, 3);
-  EXPECT_THROW(ClosedSurface(s.vertices, s.triangles), std::invalid_argument);
+      }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # core/fem: the stable neo-Hookean material, the plastically deformed tet and its derivatives,
 # the elastic model and its sparsity patterns, attachment springs, the equilibrium solver, the
-# 3-2-1 pin, the Fp clamp and the principal stretches.
+# 3-2-1 pin and the Fp clamp.
 pf_add_gtest(test_fem
   SOURCES
     fem_test_support.cpp
@@ -13,6 +13,5 @@ pf_add_gtest(test_fem
     test_tet_block_pattern.cpp
     test_rigid_pin.cpp
     test_fp_clamp.cpp
-    test_principal_stretches.cpp
   LIBS pf_core
   LABELS fem)

@@ -1,13 +1,13 @@
-// Outlines of a binary slice, as the slice views draw a mask: a rectangle gives one closed
-// contour through the mid-points between inside and outside pixels (its corners cut by the
-// 0.5 level), a ring gives its outer and inner outline, diagonal neighbours stay apart.
+// Where the outlines of a binary slice run: a rectangle's one closed contour through the
+// mid-points between inside and outside pixels (its corners cut by the 0.5 level), and the
+// areas a ring's outer and inner outlines enclose. (Counts of outlines, diagonal neighbours,
+// empty slices and bad sizes: test_boundary_sampling.cpp.)
 #include "core/imaging/slice_contours.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
 namespace pf {
@@ -36,7 +36,7 @@ double enclosed_area(const Contour2d& c) {
 
 // Pixels x = 2..5, y = 2..4: the 4 x 3 pixel rectangle whose 0.5-level outline is the box
 // [1.5, 5.5] x [1.5, 4.5] with each corner cut by a triangle of legs 0.5.
-TEST(SliceContours, ARectangleHasOneOutlineBetweenItsPixelsAndTheOutside) {
+TEST(SliceContourGeometry, ARectangleHasOneOutlineBetweenItsPixelsAndTheOutside) {
   Image image(10, 8);
   image.fill(2, 2, 5, 4);
   const std::vector<Contour2d> contours = image.contours();
@@ -52,7 +52,7 @@ TEST(SliceContours, ARectangleHasOneOutlineBetweenItsPixelsAndTheOutside) {
   EXPECT_NEAR(enclosed_area(contours[0]), 12.0 - 4 * 0.125, 1e-12);
 }
 
-TEST(SliceContours, ARingHasAnOuterAndAnInnerOutline) {
+TEST(SliceContourGeometry, ARingsOutlinesEncloseItAndItsHole) {
   Image image(12, 12);
   image.fill(2, 2, 9, 9);
   image.fill(5, 5, 6, 6, 0);
@@ -63,25 +63,6 @@ TEST(SliceContours, ARingHasAnOuterAndAnInnerOutline) {
   // The hole's outline runs through the mid-points around its 2 x 2 outside pixels.
   EXPECT_NEAR(areas[0], 4.0 - 4 * 0.125, 1e-12);
   EXPECT_NEAR(areas[1], 64.0 - 4 * 0.125, 1e-12);
-}
-
-TEST(SliceContours, DiagonalNeighboursAreSeparateAndTheImageEdgeIsOutside) {
-  Image image(4, 4);
-  image.fill(0, 0, 0, 0);
-  image.fill(1, 1, 1, 1);
-  const std::vector<Contour2d> contours = image.contours();
-  ASSERT_EQ(contours.size(), 2u);
-  for (const Contour2d& c : contours) EXPECT_NEAR(enclosed_area(c), 0.5, 1e-12);
-  // The contour of the corner pixel runs through (-0.5, 0) and (0, -0.5): beyond is outside.
-  bool beyond = false;
-  for (const Contour2d& c : contours)
-    for (const Eigen::Vector2d& p : c) beyond = beyond || p.x() < 0 || p.y() < 0;
-  EXPECT_TRUE(beyond);
-}
-
-TEST(SliceContours, AnEmptySliceHasNoneAndAWrongSizeIsRefused) {
-  EXPECT_TRUE(Image(5, 5).contours().empty());
-  EXPECT_THROW(binary_contours(std::vector<std::uint8_t>(10, 1), 3, 3), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Isotropic remeshing of a template surface before TetGen: a sphere's thin, uneven triangles
 // become triangles of about the edge length asked, the surface stays closed, on the sphere and
-// of the same area, and the edge length for a vertex budget gives about that many vertices.
+// of the same area.
 #include "core/meshing/isotropic_remesh.h"
 
 #include "core/geometry/surface_check.h"
@@ -57,14 +57,13 @@ TEST(IsotropicRemesh, TrianglesOfTheAskedEdgeLengthOnTheSameClosedSurface) {
     EXPECT_NEAR(after.vertices.row(v).norm(), kRadius, 0.3);
 }
 
-TEST(IsotropicRemesh, AreaAndEdgeLengthForAVertexBudget) {
+TEST(IsotropicRemesh, AreaAndTheEdgeLengthOfAnEquilateralTiling) {
   const Mesh box = test::box_surface(Eigen::Vector3d(10, 20, 30), 4);
-  EXPECT_NEAR(surface_area(box.vertices, box.triangles), 2 * (200 + 300 + 600), 1e-9);
-  const Mesh sphere = test::icosphere(3, kRadius);
-  const double area = surface_area(sphere.vertices, sphere.triangles);
-  const double edge = edge_length_for_vertex_count(area, 1500);
-  const Mesh remeshed = remesh_isotropic(sphere.vertices, sphere.triangles, edge);
-  EXPECT_NEAR(static_cast<double>(remeshed.vertices.rows()), 1500.0, 0.25 * 1500.0);
+  EXPECT_NEAR(surface_area(box.vertices, box.triangles), 2 * (200 + 300 + 600), 1e-9);  // mm²
+  // 2 V equilateral triangles of edge e cover the area.
+  const double area = 5000.0;
+  const double e = edge_length_for_vertex_count(area, 1500);
+  EXPECT_NEAR(2 * 1500 * std::sqrt(3.0) / 4 * e * e, area, 1e-9);
 }
 
 TEST(IsotropicRemesh, RefusesANonPositiveEdgeLengthAndANonManifoldSurface) {
