@@ -30,8 +30,8 @@ pf_core_area(types SOURCES types/mesh.cpp types/volume.cpp)
 
 # Rigid and similarity motions, surface and tet-mesh geometry, material points, closest points.
 pf_core_area(geometry
-  SOURCES geometry/aabb_tree.cpp geometry/embedded_surface.cpp geometry/material_point.cpp
-    geometry/mesh_topology.cpp geometry/rigid_motion.cpp geometry/self_intersections.cpp
+  SOURCES geometry/aabb_tree.cpp geometry/embedded_surface.cpp geometry/local_thickness.cpp
+    geometry/material_point.cpp geometry/mesh_topology.cpp geometry/rigid_motion.cpp geometry/self_intersections.cpp
     geometry/similarity_transform.cpp geometry/surface_check.cpp geometry/surface_closest_point.cpp
     geometry/tet_boundary.cpp geometry/tet_quality.cpp
   DEPENDS types PRIVATE_LIBS CGAL::CGAL)
@@ -42,9 +42,11 @@ pf_core_area(imaging
     imaging/overlap_metrics.cpp imaging/slice_contours.cpp imaging/surface_voxelization.cpp
   DEPENDS types geometry PRIVATE_LIBS CGAL::CGAL)
 
-# Tet meshes from closed surfaces (TetGen), isotropic remeshing (CGAL), box meshes.
+# Tet meshes from closed surfaces (TetGen), isotropic remeshing (CGAL), meshes fit for
+# simulation from any closed surface (remeshed when TetGen's tets are slivers), box meshes.
 pf_core_area(meshing
-  SOURCES meshing/box_tet_mesh.cpp meshing/isotropic_remesh.cpp meshing/tet_mesher.cpp
+  SOURCES meshing/box_tet_mesh.cpp meshing/isotropic_remesh.cpp meshing/meshing_report.cpp
+    meshing/simulation_mesh.cpp meshing/tet_mesher.cpp
   DEPENDS types geometry PRIVATE_LIBS TetGen::TetGen CGAL::CGAL)
 
 # The plastically deformed elastic model (paper §3.2, Appendix B) and its static equilibrium.
@@ -55,12 +57,13 @@ pf_core_area(fem
   DEPENDS types geometry PUBLIC_LIBS CHOLMOD::CHOLMOD PRIVATE_LIBS TBB::tbb)
 
 # The fit of a template to markers (paper §3.3-3.7): plastic-strain Laplacian, Gauss-Newton with
-# the Woodbury solve, the un-attached gauge, the stages.
+# the Woodbury solve, the un-attached gauge, the stages. Its input carries the template's surface
+# and how its tets were made (meshing).
 pf_core_area(fit
   SOURCES fit/fit_defaults.cpp fit/fit_markers.cpp fit/gauss_newton_step.cpp fit/marker_frame.cpp
     fit/marker_rows.cpp fit/plastic_fit.cpp fit/plastic_laplacian.cpp fit/rigid_gauge.cpp
     fit/similarity_alignment.cpp fit/woodbury_solver.cpp
-  DEPENDS types geometry numerics fem PRIVATE_LIBS TBB::tbb)
+  DEPENDS types geometry numerics meshing fem PRIVATE_LIBS TBB::tbb)
 
 # Interpenetration removal between muscles and against bones (paper §4.1.4).
 pf_core_area(contact

@@ -12,6 +12,7 @@
 #include "core/fem/plastic_strain.h"
 #include "core/fem/rigid_pin.h"
 #include "core/fem/stable_neo_hookean.h"
+#include "core/geometry/embedded_surface.h"
 #include "core/geometry/material_point.h"
 #include "core/geometry/tet_quality.h"
 #include "io/atomic_file.h"
@@ -232,7 +233,9 @@ void run_simulate(const SimulateArgs& args) {
   const std::vector<MarkerPair> pairs =
       args.attachments.empty() ? std::vector<MarkerPair>{} : read_attachments(args.attachments);
 
-  const Mesh tet_mesh = load_template_tet_mesh(args.template_path, args.mesh_options, std::cerr);
+  const SimulationMesh simulation =
+      load_template(args.template_path, {args.mesh_options}, std::cerr);
+  const Mesh& tet_mesh = simulation.tets;
   const int tets = static_cast<int>(tet_mesh.tets.rows());
   const Eigen::VectorXd s =
       args.fp.empty() ? read_plastic_strain_field(args.fp_field, tet_mesh.tets, args.template_path)
@@ -256,7 +259,7 @@ void run_simulate(const SimulateArgs& args) {
   const AttachmentErrors errors = attachment_errors(springs, tet_mesh.tets, result.x);
 
   write_mesh(files.mesh, deformed_tet_mesh(tet_mesh, equilibrium, s));
-  write_mesh(files.surface, template_surface(tet_mesh, equilibrium));
+  write_mesh(files.surface, deformed_surface(simulation.surface, tet_mesh, equilibrium));
   const nlohmann::ordered_json report = report_json(
       args, tet_mesh, stiffness, result, min_dihedral_before, min_dihedral_after, errors);
   write_file_atomically(files.report, [&](std::ostream& out) { out << report.dump(2) << '\n'; });

@@ -1,6 +1,7 @@
 #pragma once
 // The engine's input for a fit case as `plasticfit-cli fit` and the app build it: the template
-// loaded (a surface tetrahedralized with the given options), the strains to resume from, and
+// loaded (tets fit for simulation, TetGen run with the given options, the template's surface
+// carried by them), the strains to resume from, and
 // the case's markers on it. One function, so both give the same fit on the same case.
 #include "core/fit/plastic_fit.h"
 #include "core/meshing/tet_mesher.h"

@@ -1,9 +1,10 @@
 #include "app/fit_job/fit_outputs.h"
 
 #include "app/fit_job/output_folder.h"
-#include "app/fit_job/template_loading.h"
 #include "core/fem/principal_stretches.h"
 #include "io/mesh/mesh_io.h"
+
+#include <stdexcept>
 
 namespace pf {
 
@@ -11,6 +12,14 @@ FitOutputFiles prepare_fit_output_dir(const std::string& dir) {
   const std::vector<std::string> paths = prepare_output_files(
       dir, {"result.obj", "result.vtu", "report.json", "fit.log", "result_highres.obj"});
   return {paths[0], paths[1], paths[2], paths[3], paths[4]};
+}
+
+Mesh result_surface(const FitInput& input, const Eigen::VectorXd& x) {
+  if (input.surface.surface.vertices.rows() == 0) {
+    throw std::invalid_argument("the fit input carries no template surface");
+  }
+  const Vertices positions = Eigen::Map<const Vertices>(x.data(), x.size() / 3, 3);
+  return deformed_surface(input.surface, input.tet_mesh, positions);
 }
 
 Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result) {
@@ -31,10 +40,11 @@ Mesh result_tet_mesh(const Mesh& template_tets, const FitResult& result) {
 void write_fit_outputs(const FitOutputFiles& files, const FitRun& run,
                        const EmbeddedSurface* high_resolution) {
   const Mesh tets = result_tet_mesh(run.input.tet_mesh, run.result);
-  write_mesh(files.surface, template_surface(run.input.tet_mesh, tets.vertices));
+  write_mesh(files.surface, result_surface(run.input, run.result.x));
   write_mesh(files.tet_mesh, tets);
   if (high_resolution) {
-    write_mesh(files.high_resolution, deformed_surface(*high_resolution, tets.tets, tets.vertices));
+    write_mesh(files.high_resolution,
+               deformed_surface(*high_resolution, run.input.tet_mesh, tets.vertices));
   }
   write_fit_report(files.report, run);
 }

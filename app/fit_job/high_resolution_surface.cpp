@@ -25,7 +25,7 @@ EmbeddedSurface embed_high_resolution_surface(const std::string& path, const Mes
   }
   if (embedded.max_snap_distance > kMarkerOutsideTolerance * size) {
     notes << path << ": note: vertices up to " << embedded.max_snap_distance
-          << " mm outside the template were snapped to its surface\n";
+          << " mm outside the template are carried at that offset from its surface\n";
   }
   return embedded;
 }

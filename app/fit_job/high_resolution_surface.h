@@ -12,9 +12,10 @@ namespace pf {
 // another coordinate system or another organ.
 constexpr double kHighResolutionOutsideLimit = 0.05;
 
-// Reads `path` and embeds it in `tet_mesh`; vertices slightly outside are snapped (a line in
-// `notes`). Throws pf::FileError naming `path` for a broken file, no vertices, or a surface
-// that lies too far outside the template (another coordinate system).
+// Reads `path` and embeds it in `tet_mesh`; vertices slightly outside are carried at their
+// offset from its surface (a line in `notes`). Throws pf::FileError naming `path` for a broken
+// file, no vertices, or a surface that lies too far outside the template (another coordinate
+// system).
 EmbeddedSurface embed_high_resolution_surface(const std::string& path, const Mesh& tet_mesh,
                                               std::ostream& notes);
 

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 SeparationMuscle read_separation_muscle(const std::string& name, const std::string& path,
                                         std::ostream& notes) {
-  return {name, path, load_template_tet_mesh(path, TetMeshOptions{}, notes)};
+  SimulationMesh mesh = load_template(path, {}, notes);
+  return {name, path, std::move(mesh.tets), std::move(mesh.surface)};
 }
 
 SeparationBone read_fixed_bone(const std::string& name, const std::string& path) {
@@ -106,7 +107,7 @@ const std::string& second_name(const SeparationInput& input, const PairSeparatio
 }
 
 Mesh separated_surface(const SeparationMuscle& muscle, const Vertices& vertices) {
-  return template_surface(muscle.mesh, vertices);
+  return deformed_surface(muscle.surface, muscle.mesh, vertices);
 }
 
 Mesh separated_tet_mesh(const SeparationMuscle& muscle, const Vertices& vertices) {

@@ -4,6 +4,7 @@
 // as closed surfaces, pf::separate_muscles with the caller's settings, each muscle written with
 // its input's vertex order and faces, and the report (JSON, and one line per overlapping pair).
 #include "core/contact/contact_separation.h"
+#include "core/geometry/embedded_surface.h"
 #include "core/types/mesh.h"
 #include "io/project/project.h"
 
@@ -14,9 +15,10 @@
 namespace pf {
 
 struct SeparationMuscle {
-  std::string name;   // the organ's name, or the file's base name
-  std::string input;  // the file it was read from
-  Mesh mesh;          // tets with their boundary triangles
+  std::string name;         // the organ's name, or the file's base name
+  std::string input;        // the file it was read from
+  Mesh mesh;                // tets with their boundary triangles
+  EmbeddedSurface surface;  // the input's surface, carried by the tets
 };
 
 struct SeparationBone {
@@ -73,7 +75,8 @@ struct SeparatedFiles {
   std::string surface, tet_mesh;
 };
 
-// The muscle's surface at `vertices` (positions of its tet-mesh vertices).
+// The muscle's input surface where its tets at `vertices` (positions of its tet-mesh vertices)
+// put it.
 Mesh separated_surface(const SeparationMuscle& muscle, const Vertices& vertices);
 Mesh separated_tet_mesh(const SeparationMuscle& muscle, const Vertices& vertices);
 

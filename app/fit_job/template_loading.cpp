@@ -34,11 +34,16 @@ void complete_boundary(Mesh& mesh, const std::string& path) {
   }
 }
 
+void note_remeshing(const SimulationMesh& mesh, const std::string& path, std::ostream& notes) {
+  if (mesh.report.remeshed) notes << path << ": " << mesh.report.describe() << '\n';
+}
+
 }  // namespace
 
-Mesh tetrahedralize_surface_file(Mesh surface, const std::string& path,
-                                 const TetMeshOptions& options, std::ostream& notes) {
-  Mesh mesh;
+SimulationMesh simulation_mesh_of_surface_file(Mesh surface, const std::string& path,
+                                               const SimulationMeshOptions& options,
+                                               std::ostream& notes) {
+  SimulationMesh mesh;
   try {
     // Surfaces exported with inward normals are common and harmless to fix: the boundary faces
     // of the tet mesh must face outwards, so flip them and say so.
@@ -49,23 +54,22 @@ Mesh tetrahedralize_surface_file(Mesh surface, const std::string& path,
       if (surface.has_uvs()) surface.uv_triangles = flipped_orientation(surface.uv_triangles);
       notes << path << ": triangles faced inwards; flipped them\n";
     }
-    mesh = tetrahedralize_surface(surface.vertices, surface.triangles, options);
+    mesh = simulation_mesh(surface, options);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-  mesh.uvs = surface.uvs;
-  mesh.uv_triangles = surface.uv_triangles;
+  note_remeshing(mesh, path, notes);
   return mesh;
 }
 
-Mesh load_template_tet_mesh(const std::string& path, const TetMeshOptions& options,
-                            std::ostream& notes) {
+SimulationMesh load_template(const std::string& path, const SimulationMeshOptions& options,
+                             std::ostream& notes) {
   Mesh mesh = read_mesh(path);
   if (!mesh.has_tets()) {
     if (mesh.triangles.rows() == 0) {
       throw FileError(path, "the template has neither triangles nor tetrahedra");
     }
-    return tetrahedralize_surface_file(std::move(mesh), path, options, notes);
+    return simulation_mesh_of_surface_file(std::move(mesh), path, options, notes);
   }
   try {
     require_valid_tets(mesh.vertices, mesh.tets, "the template's tet mesh");
@@ -73,17 +77,14 @@ Mesh load_template_tet_mesh(const std::string& path, const TetMeshOptions& optio
     throw FileError(path, e.what());
   }
   complete_boundary(mesh, path);
-  return mesh;
-}
-
-Mesh template_surface(const Mesh& tet_mesh, const Vertices& vertices) {
-  Mesh surface;
-  const Eigen::Index used = tet_mesh.triangles.rows() > 0 ? tet_mesh.triangles.maxCoeff() + 1 : 0;
-  surface.vertices = vertices.topRows(used);
-  surface.triangles = tet_mesh.triangles;
-  surface.uvs = tet_mesh.uvs;
-  surface.uv_triangles = tet_mesh.uv_triangles;
-  return surface;
+  SimulationMesh simulation;
+  try {
+    simulation = simulation_mesh_of_tets(mesh, options);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  note_remeshing(simulation, path, notes);
+  return simulation;
 }
 
 }  // namespace pf

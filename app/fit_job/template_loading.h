@@ -1,7 +1,8 @@
 #pragma once
-// Templates as the commands take them: a closed surface, which is tetrahedralized here, or a tet
-// mesh used as it is. Either way the result is a tet mesh with its outward boundary triangles.
-#include "core/meshing/tet_mesher.h"
+// Templates as the commands take them: a closed surface or a tet mesh, made into tets fit for
+// simulation (core/meshing/simulation_mesh.h: kept when TetGen's or the file's tets are good,
+// else from a remeshed surface), with the template's surface carried by them.
+#include "core/meshing/simulation_mesh.h"
 #include "core/types/mesh.h"
 
 #include <ostream>
@@ -9,23 +10,19 @@
 
 namespace pf {
 
-// The tet mesh of a closed surface read from `path`. A surface whose triangles all face inwards
-// is flipped, with a note on `notes`. The surface's vertices come first, in their order, and its
-// texture coordinates are kept. Throws std::runtime_error "path: why" for a surface that cannot
-// be meshed (open, non-manifold, self-intersecting, ...).
-Mesh tetrahedralize_surface_file(Mesh surface, const std::string& path,
-                                 const TetMeshOptions& options, std::ostream& notes);
+// The simulation mesh of a closed surface read from `path`. A surface whose triangles all face
+// inwards is flipped and a remeshed one explained, each with a note on `notes`. The carried
+// surface keeps the file's vertex order and texture coordinates. Throws std::runtime_error
+// "path: why" for a surface that cannot be meshed (open, non-manifold, self-intersecting, ...).
+SimulationMesh simulation_mesh_of_surface_file(Mesh surface, const std::string& path,
+                                               const SimulationMeshOptions& options,
+                                               std::ostream& notes);
 
-// Reads a template: a closed surface (triangles only, any mesh format) is tetrahedralized with
-// `options`; a tet mesh (.vtu, .vtk, .node, .veg) is checked for degenerate or inverted tets and
-// gets its boundary triangles computed when the file has none. Throws pf::FileError or
-// std::runtime_error naming `path`.
-Mesh load_template_tet_mesh(const std::string& path, const TetMeshOptions& options,
-                            std::ostream& notes);
-
-// The template's surface for vertex positions `vertices` (one row per tet-mesh vertex): its
-// boundary triangles over the vertices up to the last one they use. TetGen puts the surface's
-// vertices first, so for a meshed surface this is that surface, in its own vertex order.
-Mesh template_surface(const Mesh& tet_mesh, const Vertices& vertices);
+// Reads a template: a closed surface (triangles only, any mesh format) as above; a tet mesh
+// (.vtu, .vtk, .node, .veg) is checked for degenerate or inverted tets, gets its boundary
+// triangles computed when the file has none, and is kept or remeshed the same way. Throws
+// pf::FileError or std::runtime_error naming `path`.
+SimulationMesh load_template(const std::string& path, const SimulationMeshOptions& options,
+                             std::ostream& notes);
 
 }  // namespace pf

@@ -7,7 +7,9 @@
 // its rigid motion follows the markers by block-coordinate descent (core/fit/rigid_gauge.h). One
 // API for the CLI and the app: progress callback, cancel flag, resume from a previous s.
 #include "core/fit/fit_settings.h"
+#include "core/geometry/embedded_surface.h"
 #include "core/geometry/similarity_transform.h"
+#include "core/meshing/meshing_report.h"
 #include "core/types/markers.h"
 #include "core/types/mesh.h"
 
@@ -29,6 +31,10 @@ struct FitInput {
   std::vector<Eigen::Vector3d> icp_targets;  // must lie on the result's surface
   std::vector<std::string> icp_labels;       // same length as icp_targets, may be empty
   Eigen::VectorXd initial_s;  // resume from a previous result's s (6 per tet); empty: none
+  // The template's surface carried by tet_mesh (result.obj: its vertex order and triangles)
+  // and how tet_mesh was made from it; empty when the input was built without them.
+  EmbeddedSurface surface;
+  MeshingReport meshing;
 };
 
 struct MarkerErrors {

@@ -1,7 +1,8 @@
 #pragma once
-// A high-resolution surface carried along by the tet mesh (paper Fig. 12): each of its vertices
-// becomes a material point of the template's tets, so any deformation of the tets moves it,
-// while its triangles and texture coordinates stay as they are.
+// A surface carried along by a tet mesh (paper Fig. 12): a high-resolution surface, or the
+// template's own surface when its tets were made from a remeshed one. Each vertex is a tet-mesh
+// vertex (when it coincides with one) or a material point of the tets plus an offset, so any
+// deformation of the tets moves it, while its triangles and texture coordinates stay as they are.
 #include "core/geometry/material_point.h"
 #include "core/types/mesh.h"
 
@@ -10,10 +11,15 @@
 namespace pf {
 
 struct EmbeddedSurface {
-  Mesh surface;                       // as given, at rest (triangles, UVs)
-  std::vector<MaterialPoint> points;  // one per surface vertex
-  // Largest distance from a vertex to its material point (mm): 0 when every vertex lies in
-  // the tets; vertices slightly outside are snapped to the closest boundary point.
+  Mesh surface;  // as given, at rest (triangles, UVs)
+  // Per surface vertex: the tet-mesh vertex at exactly its position, or -1.
+  std::vector<int> tet_vertices;
+  // Per surface vertex not in tet_vertices: its material point, and the offset (rest frame)
+  // from there to the vertex, zero unless the vertex lies outside the tets; a deformation
+  // carries the offset with its tet's deformation gradient.
+  std::vector<MaterialPoint> points;
+  Vertices offsets;
+  // Largest distance from a vertex to the tets (mm): 0 when every vertex lies in them.
   double max_snap_distance = 0.0;
 };
 
@@ -22,8 +28,10 @@ struct EmbeddedSurface {
 // without tets.
 EmbeddedSurface embed_surface(const Mesh& surface, const Mesh& tet_mesh);
 
-// The surface where the tets with vertex positions `x` (one row per tet-mesh vertex) put it:
-// the same triangles and UVs, vertices moved with their material points.
-Mesh deformed_surface(const EmbeddedSurface& embedded, const Tetrahedra& tets, const Vertices& x);
+// The surface where the tets `rest` (the mesh it was embedded in) put it when their vertices
+// move to `x` (one row per tet-mesh vertex): the same triangles and UVs, each vertex at its tet
+// vertex, or at its material point plus F times its offset (x = F X within the tet). A vertex
+// whose tet did not move keeps its rest position bit for bit.
+Mesh deformed_surface(const EmbeddedSurface& embedded, const Mesh& rest, const Vertices& x);
 
 }  // namespace pf

@@ -221,9 +221,11 @@ FitCase read_fit_case(const std::string& path) {
   return fit_case;
 }
 
-FitInput fit_input(const FitCase& fit_case, Mesh tet_mesh, Eigen::VectorXd initial_s) {
+FitInput fit_input(const FitCase& fit_case, SimulationMesh mesh, Eigen::VectorXd initial_s) {
   FitInput input;
-  input.tet_mesh = std::move(tet_mesh);
+  input.tet_mesh = std::move(mesh.tets);
+  input.surface = std::move(mesh.surface);
+  input.meshing = std::move(mesh.report);
   input.landmarks = fit_case.markers.landmarks;
   input.attachments = fit_case.markers.attachments;
   for (const MarkerPoint& m : fit_case.markers.icp) {

@@ -22,6 +22,7 @@
 // "landmarks", "icp" and "attachments" take one file or a list: .csv, or .mrk.json (only that
 // kind is taken from it); "icp" also .fcsv. Unknown keys are errors.
 #include "core/fit/plastic_fit.h"
+#include "core/meshing/simulation_mesh.h"
 #include "core/types/markers.h"
 #include "core/types/mesh.h"
 
@@ -44,8 +45,9 @@ struct FitCase {
 // file (a CSV, a markups file, the JSON itself, a setting of the wrong type).
 FitCase read_fit_case(const std::string& path);
 
-// The engine's input for the case's markers on `tet_mesh` (the loaded template), starting from
-// `initial_s` (empty: the template at rest).
-FitInput fit_input(const FitCase& fit_case, Mesh tet_mesh, Eigen::VectorXd initial_s = {});
+// The engine's input for the case's markers on `mesh` (the loaded template: its tets, its
+// surface carried by them, how they were made), starting from `initial_s` (empty: the template
+// at rest).
+FitInput fit_input(const FitCase& fit_case, SimulationMesh mesh, Eigen::VectorXd initial_s = {});
 
 }  // namespace pf

@@ -92,9 +92,14 @@ std::string fit_report_json(const FitRun& run) {
     stages.push_back({{"stage", stage}, {"iterations", iterations}, {"seconds", seconds}});
   }
   report["stages"] = stages;
+  const MeshingReport& meshing = input.meshing;
   report["mesh"] = {{"vertices", tets.vertices.rows()},
                     {"tets", tets.tets.rows()},
-                    {"boundary_triangles", tets.triangles.rows()}};
+                    {"boundary_triangles", tets.triangles.rows()},
+                    {"remeshed", meshing.remeshed},
+                    {"given_min_dihedral", meshing.given_min_dihedral},
+                    {"edge_length_mm", meshing.edge_length_mm},
+                    {"thinnest_mm", meshing.thinnest_mm}};
   const Eigen::Index n = tets.vertices.rows();
   const Vertices after = Eigen::Map<const Vertices>(result.x.data(), n, 3);
   report["tet_quality"] = {{"before", quality_json(tet_quality(tets.vertices, tets.tets))},

@@ -14,7 +14,7 @@ namespace pf {
 struct CarriedSurface {
   std::string path;
   long vertices = 0;
-  double max_snap_distance = 0.0;  // mm, vertices outside the tets snapped to the boundary
+  double max_snap_distance = 0.0;  // mm, farthest vertex outside the tets
 };
 
 struct FitRun {

@@ -20,3 +20,5 @@ target_link_libraries(bench_estimate PRIVATE pf_test_stretched_box nlohmann_json
   pf_warnings)
 target_compile_definitions(bench_estimate PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
 add_dependencies(bench_estimate plasticfit-cli)
+add_executable(bench_meshing bench_meshing.cpp)
+target_link_libraries(bench_meshing PRIVATE pf_core pf_test_battery pf_warnings)

@@ -1,6 +1,6 @@
 // A high-resolution surface carried by the tets (paper Fig. 12): under an affine deformation of
-// the tets it moves by exactly that map, keeping its triangles and texture coordinates; points
-// slightly outside the template are snapped onto its surface first.
+// the tets it moves by exactly that map, keeping its triangles and texture coordinates, points
+// slightly outside the template included (carried at their offset from its surface).
 #include "core/meshing/box_tet_mesh.h"
 #include "core/geometry/embedded_surface.h"
 #include "core/fem/principal_stretches.h"
@@ -46,14 +46,12 @@ TEST(EmbeddedSurface, AffineDeformationOfTheTetsMapsTheSurfaceExactly) {
       -0.2, 0.1, 1.6;
   const Eigen::Vector3d b(-4, 7.5, 12);
   const Vertices x = ((tets.vertices * A.transpose()).rowwise() + b.transpose()).eval();
-  const Mesh moved = deformed_surface(embedded, tets.tets, x);
+  const Mesh moved = deformed_surface(embedded, tets, x);
 
-  // Where each vertex is embedded: itself, or for the outside one its closest point on x = 20.
-  Vertices embedded_at = surface.vertices;
-  embedded_at(3, 0) = 20.0;
   ASSERT_EQ(moved.vertices.rows(), 6);
+  EXPECT_NEAR(embedded.offsets(3, 0), 0.02, 1e-12);
   for (Eigen::Index v = 0; v < 6; ++v) {
-    const Eigen::Vector3d expected = A * embedded_at.row(v).transpose() + b;
+    const Eigen::Vector3d expected = A * surface.vertices.row(v).transpose() + b;
     EXPECT_LT((moved.vertices.row(v).transpose() - expected).norm(), 1e-10) << "vertex " << v;
   }
   EXPECT_EQ(moved.triangles, surface.triangles);
@@ -67,8 +65,8 @@ TEST(EmbeddedSurface, TheRestShapeGivesTheSurfaceBack) {
   surface.vertices(3, 0) = 19.0;  // all inside
   const EmbeddedSurface embedded = embed_surface(surface, tets);
   EXPECT_EQ(embedded.max_snap_distance, 0.0);
-  const Mesh same = deformed_surface(embedded, tets.tets, tets.vertices);
-  EXPECT_LT((same.vertices - surface.vertices).cwiseAbs().maxCoeff(), 1e-12);
+  const Mesh same = deformed_surface(embedded, tets, tets.vertices);
+  EXPECT_TRUE(same.vertices == surface.vertices);
 }
 
 TEST(EmbeddedSurface, RefusesAnEmptySurface) {

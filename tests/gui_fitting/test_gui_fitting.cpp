@@ -422,7 +422,7 @@ class GuiFittingTest : public QObject {
     QVERIFY((carried.uvs - skin.uvs).cwiseAbs().maxCoeff() <= 1e-6);
     const Vertices shape = shape_of(fitting()->runner()->result());
     const Mesh expected = deformed_surface(*fitting()->job()->high_resolution,
-                                           fitting()->runner()->input()->tet_mesh.tets, shape);
+                                           fitting()->runner()->input()->tet_mesh, shape);
     const double off = (carried.vertices - expected.vertices).cwiseAbs().maxCoeff();
     QVERIFY2(off <= 1e-5, qPrintable(QString("%1 mm off").arg(off)));
     // Shown over the scan with the result.

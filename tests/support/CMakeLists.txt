@@ -12,6 +12,10 @@ target_compile_definitions(pf_test_support PRIVATE
   PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
 add_dependencies(pf_test_support plasticfit-cli)
 
+# Closed surfaces nobody tuned the meshing for (issue 15): tests/meshing and bench_meshing.
+add_library(pf_test_battery STATIC battery_shapes.cpp)
+target_link_libraries(pf_test_battery PUBLIC pf_test_support pf_core PRIVATE pf_warnings)
+
 # The stretched-box fit case with a known answer (fit, batch and cohort tests, bench_estimate).
 add_library(pf_test_stretched_box STATIC stretched_box.cpp)
 target_link_libraries(pf_test_stretched_box

@@ -1,7 +1,6 @@
 #include "app/gui/fitting/fit_export.h"
 
 #include "app/fit_job/fit_outputs.h"
-#include "app/fit_job/template_loading.h"
 #include "core/imaging/surface_voxelization.h"
 #include "io/file_error.h"
 #include "io/fit_case/fit_report.h"
@@ -40,8 +39,8 @@ void export_fit_result(const std::string& path, const FitInput& input, const Fit
                               "': use .stl, .obj, .ply, .vtp (surface) or .vtu, .veg, .node "
                               "(tets)");
   }
-  const Mesh tets = result_tet_mesh(input.tet_mesh, result);
-  write_mesh(path, surface ? template_surface(input.tet_mesh, tets.vertices) : tets);
+  write_mesh(path,
+             surface ? result_surface(input, result.x) : result_tet_mesh(input.tet_mesh, result));
 }
 
 void export_high_resolution_result(const std::string& path, const FitInput& input,
@@ -53,13 +52,12 @@ void export_high_resolution_result(const std::string& path, const FitInput& inpu
                               ".stl, .ply or .vtp");
   }
   const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
-  write_mesh(path, deformed_surface(surface, input.tet_mesh.tets, shape));
+  write_mesh(path, deformed_surface(surface, input.tet_mesh, shape));
 }
 
 void export_fit_label_map(const std::string& path, const FitInput& input, const FitResult& result,
                           const Volume& grid) {
-  const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
-  write_volume(path, to_volume(voxelize_surface(template_surface(input.tet_mesh, shape), grid)));
+  write_volume(path, to_volume(voxelize_surface(result_surface(input, result.x), grid)));
 }
 
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,

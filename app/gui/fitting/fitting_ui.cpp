@@ -160,7 +160,7 @@ void FittingUi::connectRunner() {
     if (fitted_high_resolution_) {
       const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
       review_->showCarriedSurface(
-          deformed_surface(*fitted_high_resolution_, runner_->input()->tet_mesh.tets, shape),
+          deformed_surface(*fitted_high_resolution_, runner_->input()->tet_mesh, shape),
           QFileInfo(QString::fromStdString(fitted_case_->high_resolution_surface)).fileName());
     }
     panel_->setRunning(false);
@@ -295,8 +295,9 @@ void FittingUi::useMarkers(FitCase fit_case) {
   // The same template: only the markers change; the form keeps the settings the user set.
   FitCase marked = job_->fit_case;
   marked.markers = std::move(fit_case.markers);
+  const FitInput& loaded = *job_->input;
   job_->input = std::make_shared<const FitInput>(
-      fit_input(marked, job_->input->tet_mesh, job_->input->initial_s));
+      fit_input(marked, {loaded.tet_mesh, loaded.surface, loaded.meshing}, loaded.initial_s));
   job_->fit_case = std::move(marked);
   job_fitted_ = false;
   showJobSummary();
