@@ -5,6 +5,12 @@ pf_add_gtest(test_fit_job
   LIBS pf_io_case pf_io_markers pf_core pf_test_support
   LABELS fit_job)
 
+# Templates loaded as the commands do (kept or remeshed) and the surface a fit writes.
+pf_add_gtest(test_template_loading
+  SOURCES test_template_loading.cpp
+  LIBS pf_fit_job pf_io_mesh pf_test_support pf_test_battery
+  LABELS fit_job)
+
 pf_add_gtest(test_fit_command
   SOURCES test_fit_command.cpp
   LIBS pf_io_mesh pf_io_markers nlohmann_json::nlohmann_json pf_test_support

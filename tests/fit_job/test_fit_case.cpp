@@ -130,10 +130,11 @@ TEST(FitCaseFile, FitInputCarriesMarkersAndLabels) {
   write_text(dir / "icp.csv", kIcp);
   write_text(dir / "attachments.csv", kAttachments);
   const FitCase c = read_fit_case(dir.string());
-  Mesh mesh;
-  mesh.vertices = Vertices::Zero(4, 3);
-  mesh.tets = Tetrahedra(1, 4);
-  mesh.tets << 0, 1, 2, 3;
+  SimulationMesh mesh;
+  mesh.tets.vertices = Vertices::Zero(4, 3);
+  mesh.tets.tets = Tetrahedra(1, 4);
+  mesh.tets.tets << 0, 1, 2, 3;
+  mesh.report.remeshed = true;
   const FitInput input = fit_input(c, mesh, Eigen::VectorXd::Ones(6));
   ASSERT_EQ(input.landmarks.size(), 2u);
   EXPECT_EQ(input.landmarks[0].label, "apex");
@@ -144,6 +145,7 @@ TEST(FitCaseFile, FitInputCarriesMarkersAndLabels) {
   EXPECT_EQ(input.icp_targets[2], Eigen::Vector3d(0, 0, 1));
   ASSERT_EQ(input.attachments.size(), 1u);
   EXPECT_EQ(input.tet_mesh.tets.rows(), 1);
+  EXPECT_TRUE(input.meshing.remeshed);
   EXPECT_EQ(input.initial_s.size(), 6);
 }
 

@@ -7,5 +7,6 @@ pf_add_gtest(test_meshing
   LABELS meshing)
 
 # The `mesh` command run as a process on files the test writes.
-pf_add_gtest(test_mesh_cli SOURCES test_mesh_cli.cpp LIBS pf_core pf_io_mesh pf_test_support
+pf_add_gtest(test_mesh_cli SOURCES test_mesh_cli.cpp
+  LIBS pf_core pf_io_mesh pf_test_support pf_test_battery
   LABELS meshing cli)

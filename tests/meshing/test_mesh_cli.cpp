@@ -3,6 +3,7 @@
 #include "core/geometry/tet_boundary.h"
 #include "core/geometry/tet_quality.h"
 #include "io/mesh/mesh_io.h"
+#include "tests/support/battery_shapes.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/obj_text.h"
 #include "tests/support/test_files.h"
@@ -47,6 +48,30 @@ TEST(MeshCommand, WritesATetMeshThatKeepsTheSurface) {
   EXPECT_EQ(tet_boundary_faces(mesh.tets).size(),
             static_cast<std::size_t>(sphere.triangles.rows()));
   EXPECT_NE(run.out.find(std::to_string(mesh.tets.rows()) + " tets"), std::string::npos) << run.out;
+}
+
+TEST(MeshCommand, RemeshesASliverSurfaceSayingWhyUnlessToldToKeepIt) {
+  const Mesh capsule = test::lat_long_capsule(4.0, 12.0, 24, 8);
+  const fs::path input = write_obj_text(test_folder() / "capsule.obj", capsule);
+  const fs::path output = test_folder() / "capsule.vtu";
+  const CliRun run = run_cli({"mesh", input.string(), "-o", output.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find(input.string() + ": remeshed the surface (TetGen's tets of it had a min "
+                                          "dihedral angle of "),
+            std::string::npos)
+      << run.out;
+  const Mesh remeshed = read_mesh(output.string());
+  EXPECT_GE(tet_quality(remeshed.vertices, remeshed.tets).min_dihedral_degrees, 5.0);
+
+  const CliRun kept =
+      run_cli({"mesh", input.string(), "-o", output.string(), "--keep-surface"});
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_EQ(kept.out.find("remeshed"), std::string::npos) << kept.out;
+  EXPECT_NE(kept.out.find(std::to_string(capsule.vertices.rows()) + " on the surface"),
+            std::string::npos)
+      << kept.out;
+  const Mesh slivers = read_mesh(output.string());
+  EXPECT_LT(tet_quality(slivers.vertices, slivers.tets).min_dihedral_degrees, 5.0);
 }
 
 TEST(MeshCommand, InwardSurfaceIsFlippedWithANote) {

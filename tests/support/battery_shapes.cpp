@@ -159,7 +159,7 @@ Mesh sdf_capsule(double radius, double length, int subdivisions) {
 }
 
 Mesh sdf_rounded_box(const Eigen::Vector3d& half_extents, double rounding, int subdivisions) {
-  const Eigen::Vector3d core = half_extents.array() - rounding;
+  const Eigen::Vector3d core = (half_extents.array() - rounding).matrix();
   const auto inside = [=](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = p.cwiseAbs() - core;
     return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) < rounding;

@@ -1,0 +1,82 @@
+// Templates as the commands load them: a surface or a tet file whose tets would be slivers is
+// remeshed with a note saying why, and what the fit writes as result.obj is the template's own
+// surface (its vertex count, order and triangles) wherever the tets take it.
+#include "app/fit_job/fit_outputs.h"
+#include "app/fit_job/template_loading.h"
+#include "core/geometry/tet_quality.h"
+#include "core/meshing/tet_mesher.h"
+#include "io/fit_case/fit_case.h"
+#include "io/mesh/mesh_io.h"
+#include "tests/support/battery_shapes.h"
+#include "tests/support/obj_text.h"
+#include "tests/support/test_files.h"
+#include "tests/support/test_surfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+namespace pf {
+namespace {
+
+using test::test_folder;
+
+FitInput input_of(SimulationMesh mesh) {
+  FitCase fit_case;
+  return fit_input(fit_case, std::move(mesh));
+}
+
+TEST(TemplateLoading, ASliverSurfaceIsRemeshedAndResultObjIsTheTemplatesSurface) {
+  const Mesh capsule = test::lat_long_capsule(4.0, 12.0, 24, 8);
+  const std::string path = test::write_obj_text(test_folder() / "capsule.obj", capsule).string();
+  std::ostringstream notes;
+  const SimulationMesh mesh = load_template(path, {}, notes);
+  ASSERT_TRUE(mesh.report.remeshed);
+  EXPECT_NE(notes.str().find(path + ": remeshed the surface"), std::string::npos) << notes.str();
+  EXPECT_GE(tet_quality(mesh.tets.vertices, mesh.tets.tets).min_dihedral_degrees, 5.0);
+
+  const FitInput input = input_of(mesh);
+  EXPECT_TRUE(input.meshing.remeshed);
+  const Mesh at_rest = result_surface(input, as_position_vector(input.tet_mesh.vertices));
+  EXPECT_TRUE(at_rest.vertices == capsule.vertices);
+  EXPECT_TRUE(at_rest.triangles == capsule.triangles);
+
+  // Stretched 1.5 times along z with the tets: the template's vertices go with them.
+  Vertices stretched = input.tet_mesh.vertices;
+  stretched.col(2) *= 1.5;
+  const Mesh moved = result_surface(input, as_position_vector(stretched));
+  Vertices expected = capsule.vertices;
+  expected.col(2) *= 1.5;
+  EXPECT_LT((moved.vertices - expected).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(TemplateLoading, ASliverTetFileGetsItsBoundaryRemeshedAndAGoodOneIsKept) {
+  const Mesh capsule = test::lat_long_capsule(4.0, 12.0, 24, 8);
+  const std::string slivers = (test_folder() / "capsule.vtu").string();
+  write_mesh(slivers, tetrahedralize_surface(capsule.vertices, capsule.triangles));
+  std::ostringstream notes;
+  const SimulationMesh redone = load_template(slivers, {}, notes);
+  EXPECT_TRUE(redone.report.remeshed);
+  EXPECT_NE(notes.str().find("remeshed"), std::string::npos) << notes.str();
+  const Mesh at_rest = result_surface(input_of(redone), as_position_vector(redone.tets.vertices));
+  EXPECT_TRUE(at_rest.triangles == capsule.triangles);
+  EXPECT_LT((at_rest.vertices - capsule.vertices).cwiseAbs().maxCoeff(), 1e-12);
+
+  const Mesh sphere = test::icosphere(2, 10.0);
+  const std::string good = (test_folder() / "sphere.vtu").string();
+  const Mesh tets = tetrahedralize_surface(sphere.vertices, sphere.triangles);
+  write_mesh(good, tets);
+  std::ostringstream quiet;
+  const SimulationMesh kept = load_template(good, {}, quiet);
+  EXPECT_FALSE(kept.report.remeshed);
+  EXPECT_EQ(quiet.str(), "");
+  EXPECT_TRUE(kept.tets.tets == tets.tets);
+}
+
+TEST(TemplateLoading, ResultSurfaceNeedsTheCarriedSurface) {
+  EXPECT_THROW(result_surface(FitInput{}, Eigen::VectorXd::Zero(12)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pf
