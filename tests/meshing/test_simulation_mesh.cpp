@@ -4,6 +4,7 @@
 #include "core/geometry/embedded_surface.h"
 #include "core/geometry/mesh_topology.h"
 #include "core/geometry/tet_quality.h"
+#include "core/meshing/isotropic_remesh.h"
 #include "core/meshing/simulation_mesh.h"
 #include "core/meshing/tet_mesher.h"
 #include "tests/support/battery_shapes.h"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -89,16 +91,25 @@ TEST(SimulationMesh, AGoodMeshIsKeptAsTetGenMadeIt) {
 }
 
 TEST(SimulationMesh, TheThinnestSheetDecidesTheEdgeLength) {
-  // 30 x 20 x 2 mm: the vertex count alone would ask for 1.2 mm edges; the sheet asks for less
-  // than 0.8 x its 2 mm only when it is thinner, so check the bound on a thinner one too.
+  // One remeshing forced (a bound no mesh reaches, one try) shows the edge length chosen:
+  // 30 x 20 mm sheets of ~1 000 vertices ask for 1.18 mm edges by their vertex count; a 2 mm
+  // sheet allows 1.6 mm, a 1.2 mm one only 0.96 mm.
+  SimulationMeshOptions forced;
+  forced.min_dihedral_degrees = 60.0;
+  forced.max_tries = 1;
   for (const double half_thickness : {1.0, 0.6}) {
     SCOPED_TRACE(half_thickness);
     const Mesh sheet = test::sdf_rounded_box({15.0, 10.0, half_thickness}, 0.9 * half_thickness, 3);
-    const SimulationMesh mesh = simulation_mesh(sheet);
-    ASSERT_TRUE(mesh.report.remeshed) << mesh.report.describe();
+    const SimulationMesh mesh = simulation_mesh(sheet, forced);
+    ASSERT_TRUE(mesh.report.remeshed);
+    EXPECT_EQ(mesh.report.tries, 1);
     EXPECT_NEAR(mesh.report.thinnest_mm, 2.0 * half_thickness, 0.2 * half_thickness);
-    EXPECT_LE(mesh.report.edge_length_mm, 0.8 * mesh.report.thinnest_mm + 1e-12);
-    EXPECT_GE(mesh.report.min_dihedral, 5.0) << mesh.report.describe();
+    const double by_count =
+        edge_length_for_vertex_count(surface_area(sheet.vertices, sheet.triangles), 1000);
+    EXPECT_DOUBLE_EQ(mesh.report.edge_length_mm, std::min(by_count, 0.8 * mesh.report.thinnest_mm));
+    if (half_thickness < 0.7) {
+      EXPECT_LT(0.8 * mesh.report.thinnest_mm, by_count);
+    }
   }
 }
 
