@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 SeparationMuscle read_separation_muscle(const std::string& name, const std::string& path,
                                         std::ostream& notes) {
-  SimulationMesh mesh = load_template(path, {}, notes);
+  SimulationMeshOptions options;
+  options.keep_given_tets = true;
+  SimulationMesh mesh = load_template(path, options, notes);
   return {name, path, std::move(mesh.tets), std::move(mesh.surface)};
 }
 

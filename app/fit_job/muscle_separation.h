@@ -32,8 +32,8 @@ struct SeparationInput {
   std::vector<SeparationBone> bones;
 };
 
-// A muscle as a template is read (app/fit_job/template_loading.h). Throws pf::FileError or
-// std::runtime_error naming `path`.
+// A muscle as a template is read (app/fit_job/template_loading.h), except that a tet mesh (a
+// fit's result) is used as it is. Throws pf::FileError or std::runtime_error naming `path`.
 SeparationMuscle read_separation_muscle(const std::string& name, const std::string& path,
                                         std::ostream& notes);
 

@@ -138,7 +138,9 @@ SimulationMesh simulation_mesh_of_tets(const Mesh& tet_mesh, const SimulationMes
   carried.uvs = tet_mesh.uvs;
   carried.uv_triangles = tet_mesh.uv_triangles;
   const Mesh boundary = compacted(tet_mesh.vertices, tet_mesh.triangles);
-  return finished(boundary, tet_mesh, "", carried, options);
+  SimulationMeshOptions given = options;
+  given.keep_surface = options.keep_surface || options.keep_given_tets;
+  return finished(boundary, tet_mesh, "", carried, given);
 }
 
 }  // namespace pf

@@ -13,8 +13,11 @@
 namespace pf {
 
 struct SimulationMeshOptions {
-  TetMeshOptions tetgen;              // for every TetGen run
-  bool keep_surface = false;          // TetGen on the given surface whatever its quality
+  TetMeshOptions tetgen;      // for every TetGen run
+  bool keep_surface = false;  // TetGen on the given surface whatever its quality
+  // A mesh given as tets is used as it is: the result of an earlier step (a fit's result.vtu
+  // that the overlap removal moves) must stay that mesh.
+  bool keep_given_tets = false;
   double min_dihedral_degrees = 5.0;  // tets below this get a remeshed surface
   // The remeshed surface aims at the given vertex count clamped to [min, max] vertices, with
   // edges no longer than thickness_fraction x the thin end (5th percentile) of the thickness.
@@ -40,10 +43,10 @@ struct SimulationMesh {
 // outward and free of self-intersections, std::runtime_error when TetGen fails on every try.
 SimulationMesh simulation_mesh(const Mesh& surface, const SimulationMeshOptions& options = {});
 
-// A template given as tets: kept when its min dihedral angle reaches the bound (or
-// keep_surface), else its boundary is remeshed as above. The carried surface is its boundary
-// triangles over its vertices up to the last one they use (so a kept mesh writes the surface it
-// always did). Needs outward boundary triangles in tet_mesh.triangles.
+// A template given as tets: kept when its min dihedral angle reaches the bound (or with
+// keep_surface or keep_given_tets), else its boundary is remeshed as above. The carried surface is
+// its boundary triangles over its vertices up to the last one they use (so a kept mesh writes the
+// surface it always did). Needs outward boundary triangles in tet_mesh.triangles.
 SimulationMesh simulation_mesh_of_tets(const Mesh& tet_mesh,
                                        const SimulationMeshOptions& options = {});
 

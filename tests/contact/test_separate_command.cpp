@@ -1,6 +1,7 @@
 // plasticfit-cli separate, run as a user would on spindle muscles written by the test: the
 // outputs re-read with the inputs' vertex order and faces and no overlap left; bad inputs give
 // one clear line naming the file.
+#include "core/geometry/tet_quality.h"
 #include "io/mesh/mesh_io.h"
 #include "separation_cases.h"
 #include "tests/support/cli_run.h"
@@ -71,7 +72,10 @@ TEST(SeparateCommand, WritesSeparatedMusclesInTheirInputsOrder) {
   EXPECT_TRUE(a_vtu.tets == a.tets);
   ASSERT_EQ(b_obj.vertices.rows(), b.vertices.rows());
   EXPECT_TRUE(b_obj.triangles == b.triangles);
-  EXPECT_TRUE(b_vtu.vertices.topRows(b.vertices.rows()) == b_obj.vertices);
+  // TetGen's tets of the spindle's surface are slivers: the lumbrical's tets are those of a
+  // remeshed surface, which carry the surface it was given.
+  EXPECT_NE(run.out.find(b_path + ": remeshed the surface"), std::string::npos) << run.out;
+  EXPECT_GE(tet_quality(b_vtu.vertices, b_vtu.tets).min_dihedral_degrees, 5.0);
   // Surface vertices away from the contact keep their input positions.
   const Eigen::VectorXd moved = (b_obj.vertices - b.vertices).rowwise().norm();
   EXPECT_GT(moved.maxCoeff(), 0.5);
