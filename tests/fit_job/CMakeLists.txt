@@ -8,7 +8,7 @@ pf_add_gtest(test_fit_job
 # Templates loaded as the commands do (kept or remeshed) and the surface a fit writes.
 pf_add_gtest(test_template_loading
   SOURCES test_template_loading.cpp
-  LIBS pf_fit_job pf_io_mesh pf_test_support pf_test_battery
+  LIBS pf_fit_job pf_io_mesh pf_test_support pf_test_battery nlohmann_json::nlohmann_json
   LABELS fit_job)
 
 pf_add_gtest(test_fit_command

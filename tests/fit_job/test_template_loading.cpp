@@ -6,6 +6,7 @@
 #include "core/geometry/tet_quality.h"
 #include "core/meshing/tet_mesher.h"
 #include "io/fit_case/fit_case.h"
+#include "io/fit_case/fit_report.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/support/battery_shapes.h"
 #include "tests/support/obj_text.h"
@@ -13,6 +14,7 @@
 #include "tests/support/test_surfaces.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sstream>
 #include <string>
@@ -72,6 +74,38 @@ TEST(TemplateLoading, ASliverTetFileGetsItsBoundaryRemeshedAndAGoodOneIsKept) {
   EXPECT_FALSE(kept.report.remeshed);
   EXPECT_EQ(quiet.str(), "");
   EXPECT_TRUE(kept.tets.tets == tets.tets);
+}
+
+TEST(TemplateLoading, AFitOnARemeshedTemplateWritesItsSurfaceAndSaysSoInTheReport) {
+  const Mesh capsule = test::lat_long_capsule(4.0, 12.0, 24, 8);
+  const std::string path = test::write_obj_text(test_folder() / "capsule.obj", capsule).string();
+  std::ostringstream notes;
+  FitCase fit_case;
+  fit_case.path = path;
+  fit_case.template_path = path;
+  const FitInput input = fit_input(fit_case, load_template(path, {}, notes));
+  // A result as the fit returns one: the tets stretched 1.2 times along the capsule's axis.
+  FitResult result;
+  Vertices stretched = input.tet_mesh.vertices;
+  stretched.col(2) *= 1.2;
+  result.x = as_position_vector(stretched);
+  result.s = Eigen::VectorXd::Zero(6 * input.tet_mesh.tets.rows());
+  const FitOutputFiles files = prepare_fit_output_dir(test::fresh_folder("out").string());
+  write_fit_outputs(files, FitRun{fit_case, input, result, 1.0, nullptr}, nullptr);
+
+  const Mesh written = read_mesh(files.surface);
+  ASSERT_EQ(written.vertices.rows(), capsule.vertices.rows());
+  EXPECT_TRUE(written.triangles == capsule.triangles);
+  Vertices expected = capsule.vertices;
+  expected.col(2) *= 1.2;
+  EXPECT_LT((written.vertices - expected).cwiseAbs().maxCoeff(), 1e-9);
+
+  const nlohmann::json mesh = nlohmann::json::parse(test::read_text(files.report))["mesh"];
+  EXPECT_EQ(mesh["tets"], input.tet_mesh.tets.rows());
+  EXPECT_TRUE(mesh["remeshed"].get<bool>());
+  EXPECT_LT(mesh["given_min_dihedral"].get<double>(), 5.0);
+  EXPECT_GT(mesh["edge_length_mm"].get<double>(), 0.0);
+  EXPECT_NEAR(mesh["thinnest_mm"].get<double>(), 8.0, 0.8);
 }
 
 TEST(TemplateLoading, ResultSurfaceNeedsTheCarriedSurface) {
