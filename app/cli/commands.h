@@ -10,7 +10,8 @@ void add_info_command(CLI::App& app);
 // `surface MASK... -o OUT`: a closed template surface from masks or probability maps.
 void add_surface_command(CLI::App& app);
 
-// `mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q]`: tetrahedralize a closed surface.
+// `mesh SURFACE -o OUT [--keep-surface] [--max-volume V] [--min-ratio Q]`: tetrahedralize a
+// closed surface, remeshed first when TetGen's tets of it are slivers.
 void add_mesh_command(CLI::App& app);
 
 // `simulate TEMPLATE (--fp S | --fp-field F) (--attachments CSV | --pin-rigid) -o DIR`: the

@@ -2,8 +2,8 @@
 // A fit case as a user hands it to `plasticfit-cli fit` (and later to the app): a folder with
 // the template and marker files, or a JSON file naming them and the settings. Everything in
 // LPS mm. Reading a case reads and checks the markers and settings; the meshes (the template,
-// which the caller loads and tetrahedralizes when it is a surface, the high-resolution surface
-// and the result to resume from) are only checked to exist, as they need the tet mesh.
+// which the caller loads and makes into tets, the high-resolution surface and the result to
+// resume from) are only checked to exist, as they need the tet mesh.
 //
 // Folder form: template.obj (or .stl, .ply, .vtu; exactly one), and any of landmarks.csv
 // (template_x,template_y,template_z,target_x,target_y,target_z[,label]), icp.csv
