@@ -63,8 +63,7 @@ TEST(MeshCommand, RemeshesASliverSurfaceSayingWhyUnlessToldToKeepIt) {
   const Mesh remeshed = read_mesh(output.string());
   EXPECT_GE(tet_quality(remeshed.vertices, remeshed.tets).min_dihedral_degrees, 5.0);
 
-  const CliRun kept =
-      run_cli({"mesh", input.string(), "-o", output.string(), "--keep-surface"});
+  const CliRun kept = run_cli({"mesh", input.string(), "-o", output.string(), "--keep-surface"});
   ASSERT_EQ(kept.exit_code, 0) << kept.err;
   EXPECT_EQ(kept.out.find("remeshed"), std::string::npos) << kept.out;
   EXPECT_NE(kept.out.find(std::to_string(capsule.vertices.rows()) + " on the surface"),
