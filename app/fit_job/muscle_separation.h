@@ -4,6 +4,7 @@
 // as closed surfaces, pf::separate_muscles with the caller's settings, each muscle written with
 // its input's vertex order and faces, and the report (JSON, and one line per overlapping pair).
 #include "core/contact/contact_separation.h"
+#include "core/geometry/embedded_surface.h"
 #include "core/types/mesh.h"
 #include "io/project/project.h"
 
@@ -14,9 +15,10 @@
 namespace pf {
 
 struct SeparationMuscle {
-  std::string name;   // the organ's name, or the file's base name
-  std::string input;  // the file it was read from
-  Mesh mesh;          // tets with their boundary triangles
+  std::string name;         // the organ's name, or the file's base name
+  std::string input;        // the file it was read from
+  Mesh mesh;                // tets with their boundary triangles
+  EmbeddedSurface surface;  // the input's surface, carried by the tets
 };
 
 struct SeparationBone {
@@ -30,8 +32,8 @@ struct SeparationInput {
   std::vector<SeparationBone> bones;
 };
 
-// A muscle as a template is read (app/fit_job/template_loading.h). Throws pf::FileError or
-// std::runtime_error naming `path`.
+// A muscle as a template is read (app/fit_job/template_loading.h), except that a tet mesh (a
+// fit's result) is used as it is. Throws pf::FileError or std::runtime_error naming `path`.
 SeparationMuscle read_separation_muscle(const std::string& name, const std::string& path,
                                         std::ostream& notes);
 
@@ -73,7 +75,8 @@ struct SeparatedFiles {
   std::string surface, tet_mesh;
 };
 
-// The muscle's surface at `vertices` (positions of its tet-mesh vertices).
+// The muscle's input surface where its tets at `vertices` (positions of its tet-mesh vertices)
+// put it.
 Mesh separated_surface(const SeparationMuscle& muscle, const Vertices& vertices);
 Mesh separated_tet_mesh(const SeparationMuscle& muscle, const Vertices& vertices);
 
