@@ -32,7 +32,10 @@ std::vector<std::string> result_surface_extensions() { return {".stl", ".obj", "
 
 std::vector<std::string> result_tet_extensions() { return {".vtu", ".veg", ".node"}; }
 
-void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result) {
+namespace {
+
+// True for a surface extension, false for a tet one; throws for another.
+bool is_surface_export(const std::string& path) {
   const std::string ext = lower_extension(path);
   const bool surface = contains(result_surface_extensions(), ext);
   if (!surface && !contains(result_tet_extensions(), ext)) {
@@ -40,6 +43,13 @@ void export_fit_result(const std::string& path, const FitInput& input, const Fit
                               "': use .stl, .obj, .ply, .vtp (surface) or .vtu, .veg, .node "
                               "(tets)");
   }
+  return surface;
+}
+
+}  // namespace
+
+void export_fit_result(const std::string& path, const FitInput& input, const FitResult& result) {
+  const bool surface = is_surface_export(path);
   const Mesh tets = result_tet_mesh(input.tet_mesh, result);
   write_mesh(path, surface ? template_surface(input.tet_mesh, tets.vertices) : tets);
 }
@@ -65,6 +75,19 @@ void export_fit_label_map(const std::string& path, const FitInput& input, const 
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,
                        const FitResult& result, double seconds) {
   write_fit_report(path, FitRun{fit_case, input, result, seconds, nullptr});
+}
+
+void export_saved_result(const std::string& path, const OrganResult& saved) {
+  write_mesh(path, read_mesh(is_surface_export(path) ? saved.surface : saved.tet_mesh));
+}
+
+void export_saved_report(const std::string& path, const std::string& saved_report) {
+  if (!std::filesystem::is_regular_file(saved_report))
+    throw FileError(saved_report, "the saved fit report is not there any more");
+  std::error_code error;
+  std::filesystem::copy_file(saved_report, path, std::filesystem::copy_options::overwrite_existing,
+                             error);
+  if (error) throw FileError(path, "cannot be written: " + error.message());
 }
 
 }  // namespace pf

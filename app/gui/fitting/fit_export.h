@@ -7,6 +7,7 @@
 #include "core/geometry/embedded_surface.h"
 #include "core/types/volume.h"
 #include "io/fit_case/fit_case.h"
+#include "io/project/project.h"
 
 #include <string>
 #include <vector>
@@ -34,5 +35,11 @@ void export_fit_label_map(const std::string& path, const FitInput& input, const 
 // report.json as `plasticfit-cli fit` writes it. Throws pf::FileError naming `path`.
 void export_fit_report(const std::string& path, const FitCase& fit_case, const FitInput& input,
                        const FitResult& result, double seconds);
+
+// A result saved before (a reopened project's, which may be a separation's): its surface or its
+// tets (with the cell arrays they were saved with) by the extension, and its report.json.
+// Throws pf::FileError naming the file that could not be read or written.
+void export_saved_result(const std::string& path, const OrganResult& saved);
+void export_saved_report(const std::string& path, const std::string& saved_report);
 
 }  // namespace pf

@@ -7,7 +7,10 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QStringList>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace pf {
 
@@ -24,6 +27,13 @@ QString marker_error_summary(const MarkerErrors& e) {
   return {};
 }
 
+QString fit_state(const FitResult& result) {
+  const QString state = result.cancelled ? "Cancelled" : result.diverged ? "Diverged" : "Finished";
+  return result.cancelled || result.stop_reason.empty()
+             ? state
+             : QString("%1 (%2)").arg(state, QString::fromStdString(result.stop_reason));
+}
+
 FitPanel::FitPanel(QWidget* parent)
     : QWidget(parent),
       job_(new QLabel("No fit case open (File > Open fit case...)", this)),
@@ -31,6 +41,9 @@ FitPanel::FitPanel(QWidget* parent)
       cancel_(new QPushButton("Cancel", this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(this)),
+      results_(new QLabel(this)),
+      use_pending_(new QPushButton("Use this run", this)),
+      keep_accepted_(new QPushButton("Keep the result", this)),
       settings_(new FitSettingsForm(this)) {
   setObjectName("fit_panel");
   job_->setWordWrap(true);
@@ -40,6 +53,16 @@ FitPanel::FitPanel(QWidget* parent)
   status_->setObjectName("fit_status");
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  results_->setObjectName("fit_results");
+  results_->setWordWrap(true);
+  results_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  results_->hide();
+  use_pending_->setObjectName("use_pending_fit");
+  keep_accepted_->setObjectName("keep_accepted_fit");
+  use_pending_->hide();
+  keep_accepted_->hide();
+  connect(use_pending_, &QPushButton::clicked, this, &FitPanel::usePendingRequested);
+  connect(keep_accepted_, &QPushButton::clicked, this, &FitPanel::keepAcceptedRequested);
   run_->setEnabled(false);
   cancel_->setEnabled(false);
   progress_->setRange(0, 1);
@@ -58,11 +81,18 @@ FitPanel::FitPanel(QWidget* parent)
   layout->addLayout(buttons);
   layout->addWidget(progress_);
   layout->addWidget(status_);
+  layout->addWidget(results_);
+  auto* choice = new QHBoxLayout;
+  choice->addWidget(use_pending_);
+  choice->addWidget(keep_accepted_);
+  layout->addLayout(choice);
   layout->addWidget(settings_box);
   layout->addStretch();
 }
 
 QString FitPanel::statusText() const { return status_->text(); }
+
+QString FitPanel::resultsText() const { return results_->text(); }
 
 void FitPanel::setJobName(const QString& name) {
   job_->setText(name.isEmpty() ? "No fit case open (File > Open fit case...)" : name);
@@ -74,6 +104,7 @@ void FitPanel::setRunning(bool running) {
   cancel_->setEnabled(running);
   settings_->setEnabled(!running);
   if (running) {
+    progress_->setFormat("%p%");
     progress_->setRange(0, 0);  // busy until the first iteration tells the scale
     status_->setText("Starting the fit...");
   }
@@ -96,19 +127,33 @@ void FitPanel::showIteration(const FitIteration& iteration, int done, int max_it
 }
 
 void FitPanel::showOutcome(const FitResult& result, double seconds) {
-  progress_->setRange(0, 1);
-  progress_->setValue(1);
-  const QString state = result.cancelled  ? "Cancelled: best shape kept"
-                        : result.diverged ? "Diverged: best shape kept"
-                                          : "Finished";
-  const QString reason =
-      result.cancelled ? QString() : QString(" (%1)").arg(result.stop_reason.c_str());
-  status_->setText(QString("%1%2 after %3 iterations, %4 s\n%5")
-                       .arg(state)
-                       .arg(reason)
+  if (result.cancelled || result.diverged) {
+    // The bar stays where the run stopped, saying so: it did not get to the end.
+    if (progress_->maximum() == 0) progress_->setRange(0, 1);  // stopped before an iteration
+    progress_->setValue(std::max(progress_->value(), progress_->minimum()));
+    progress_->setFormat(result.cancelled ? "Cancelled at %p%" : "Diverged at %p%");
+  } else {
+    progress_->setRange(0, 1);
+    progress_->setValue(1);
+  }
+  status_->setText(QString("%1 after %2 iterations, %3 s\n%4")
+                       .arg(fit_state(result))
                        .arg(result.log.size())
                        .arg(seconds, 0, 'f', 1)
                        .arg(marker_error_summary(result.after)));
+}
+
+void FitPanel::showResults(const FitResult* accepted, const FitResult* pending) {
+  const auto line = [](const char* what, const FitResult& result) {
+    return QString("%1: %2, %3").arg(what, fit_state(result), marker_error_summary(result.after));
+  };
+  QStringList lines;
+  if (accepted) lines << line("Result", *accepted);
+  if (pending) lines << line("This run (not used yet)", *pending);
+  results_->setText(lines.join('\n'));
+  results_->setVisible(!lines.isEmpty());
+  use_pending_->setVisible(accepted && pending);
+  keep_accepted_->setVisible(accepted && pending);
 }
 
 void FitPanel::showFailure(const QString& message) {

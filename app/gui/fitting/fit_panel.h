@@ -1,6 +1,7 @@
 #pragma once
 // The fit dock's controls: Run and Cancel, the progress (stage, iteration, objective, marker
-// errors) and the settings of the next run.
+// errors), the organ's result with a run waiting next to it (use it or keep the result) and the
+// settings of the next run.
 #include "core/fit/plastic_fit.h"
 
 #include <QString>
@@ -23,7 +24,10 @@ class FitPanel : public QWidget {
   FitSettingsForm* settingsForm() const { return settings_; }
   QPushButton* runButton() const { return run_; }
   QPushButton* cancelButton() const { return cancel_; }
+  QPushButton* usePendingButton() const { return use_pending_; }
+  QPushButton* keepAcceptedButton() const { return keep_accepted_; }
   QString statusText() const;
+  QString resultsText() const;
 
   // What is loaded ("" disables Run).
   void setJobName(const QString& name);
@@ -34,10 +38,15 @@ class FitPanel : public QWidget {
   void showIteration(const FitIteration& iteration, int done, int max_iterations);
   void showOutcome(const FitResult& result, double seconds);
   void showFailure(const QString& message);
+  // The organ's result and a run waiting for the user's choice next to it, each with its
+  // errors (null: none; the choice's buttons show only with both).
+  void showResults(const FitResult* accepted, const FitResult* pending);
 
  signals:
   void runRequested();
   void cancelRequested();
+  void usePendingRequested();
+  void keepAcceptedRequested();
 
  private:
   QLabel* job_;
@@ -45,11 +54,17 @@ class FitPanel : public QWidget {
   QPushButton* cancel_;
   QProgressBar* progress_;
   QLabel* status_;
+  QLabel* results_;
+  QPushButton* use_pending_;
+  QPushButton* keep_accepted_;
   FitSettingsForm* settings_;
 };
 
 // "ICP mean 0.12 max 0.5 mm" for the kind of marker that decides the fit (ICP, else landmarks,
 // else attachments); empty without markers.
 QString marker_error_summary(const MarkerErrors& errors);
+
+// "Finished (max ICP error reached)", "Cancelled", "Diverged (...)": how the fit ended.
+QString fit_state(const FitResult& result);
 
 }  // namespace pf

@@ -36,24 +36,44 @@ int FitReview::resultIndex() const { return indexOf(result_surface_); }
 
 int FitReview::carriedIndex() const { return indexOf(carried_surface_); }
 
-void FitReview::showTemplate(const Mesh& tet_mesh, const QString& name) {
+void FitReview::clear() {
   // The last added first: removing a mesh moves those after it down one index.
   for (const vtkPolyData* surface : {carried_surface_, result_surface_, template_surface_}) {
     const int index = indexOf(surface);
     if (index >= 0) scene_->removeMesh(index);
   }
+  carried_surface_ = result_surface_ = template_surface_ = nullptr;
+  tet_mesh_ = {};
+  shape_.resize(0, 3);
+  s_.resize(0);
+}
+
+void FitReview::showTemplate(const Mesh& tet_mesh, const QString& name) {
+  clear();
   tet_mesh_ = tet_mesh;
   shape_ = tet_mesh.vertices;
   s_.resize(0);
-  const int template_index = scene_->addMesh(tet_mesh, name + " (template)", MeshRole::review);
-  template_surface_ = scene_->meshSurface(template_index);
-  scene_->setMeshColor(template_index, template_color_);
-  scene_->setMeshVisible(template_index, template_visible_);
-  const int result_index = scene_->addMesh(tet_mesh, name + " (result)", MeshRole::review);
-  result_surface_ = scene_->meshSurface(result_index);
-  scene_->setMeshColor(result_index, result_color_);
-  scene_->setMeshVisible(result_index, result_visible_);
+  template_surface_ = addMesh(tet_mesh, name + " (template)", template_color_, template_visible_);
+  result_surface_ = addMesh(tet_mesh, name + " (result)", result_color_, result_visible_);
   updateColoring();
+}
+
+void FitReview::showSavedResult(const Mesh& result_tets, const FitResult& result,
+                                const QString& name) {
+  clear();
+  tet_mesh_ = result_tets;
+  shape_ = result_tets.vertices;
+  s_ = result.s;
+  result_surface_ = addMesh(result_tets, name + " (result)", result_color_, result_visible_);
+  updateColoring();
+}
+
+const vtkPolyData* FitReview::addMesh(const Mesh& mesh, const QString& name, const QColor& color,
+                                      bool visible) {
+  const int index = scene_->addMesh(mesh, name, MeshRole::review);
+  scene_->setMeshColor(index, color);
+  scene_->setMeshVisible(index, visible);
+  return scene_->meshSurface(index);
 }
 
 void FitReview::showShape(const Vertices& shape) {
@@ -73,10 +93,8 @@ void FitReview::showResult(const FitResult& result) {
 
 void FitReview::showCarriedSurface(const Mesh& surface, const QString& name) {
   if (const int index = carriedIndex(); index >= 0) scene_->removeMesh(index);
-  const int index = scene_->addMesh(surface, name + " (high-resolution result)", MeshRole::review);
-  carried_surface_ = scene_->meshSurface(index);
-  scene_->setMeshColor(index, result_color_);
-  scene_->setMeshVisible(index, result_visible_);
+  carried_surface_ =
+      addMesh(surface, name + " (high-resolution result)", result_color_, result_visible_);
 }
 
 void FitReview::setColoring(ResultColoring coloring) {

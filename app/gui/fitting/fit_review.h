@@ -32,6 +32,11 @@ class FitReview : public QObject {
   // Replaces the meshes of a previous fit by `tet_mesh` as template and as result (the result
   // starts at the template).
   void showTemplate(const Mesh& tet_mesh, const QString& name);
+  // Removes the template and result (a closed case).
+  void clear();
+  // A fit read back from its files: only the result is shown (the template at rest is not
+  // saved; the distance colouring is then zero).
+  void showSavedResult(const Mesh& result_tets, const FitResult& result, const QString& name);
   // The result's shape during a fit (vertices of the tet mesh).
   void showShape(const Vertices& shape);
   // The fit's outcome: its shape and plastic strains (for the stretch colourings).
@@ -57,6 +62,8 @@ class FitReview : public QObject {
 
  private:
   int indexOf(const vtkPolyData* surface) const;
+  const vtkPolyData* addMesh(const Mesh& mesh, const QString& name, const QColor& color,
+                             bool visible);
   void updateColoring();
 
   ViewerScene* scene_;

@@ -37,6 +37,7 @@ class FitRunner : public QObject {
   const FitSettings& settings() const { return settings_; }
   bool hasResult() const { return result_ != nullptr; }
   const FitResult& result() const { return *result_; }
+  std::shared_ptr<const FitResult> sharedResult() const { return result_; }
   double seconds() const { return seconds_; }
 
  signals:

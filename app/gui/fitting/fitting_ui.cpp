@@ -96,6 +96,8 @@ void FittingUi::createDocks() {
 
   connect(panel_, &FitPanel::runRequested, this, &FittingUi::runFit);
   connect(panel_, &FitPanel::cancelRequested, this, &FittingUi::cancelFit);
+  connect(panel_, &FitPanel::usePendingRequested, this, &FittingUi::usePending);
+  connect(panel_, &FitPanel::keepAcceptedRequested, this, &FittingUi::keepAccepted);
 }
 
 void FittingUi::createMenus(QMenu* file_menu) {
@@ -155,7 +157,6 @@ void FittingUi::connectRunner() {
           });
   connect(runner_, &FitRunner::finished, this, [this] {
     const FitResult& result = runner_->result();
-    job_fitted_ = true;
     review_->showResult(result);
     if (fitted_high_resolution_) {
       const Vertices shape = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
@@ -167,7 +168,15 @@ void FittingUi::connectRunner() {
     panel_->showOutcome(result, runner_->seconds());
     plots_->showResult(runner_->input()->tet_mesh, result);
     window_->statusBar()->showMessage(panel_->statusText().section('\n', 0, 0));
-    updateActions();
+    FitOutcome outcome{runner_->input(),        runner_->sharedResult(), fitted_case_,
+                       fitted_high_resolution_, runner_->seconds(),      {}};
+    if (!accepted_ || (!result.cancelled && !result.diverged)) {
+      accept(std::move(outcome));
+    } else {
+      pending_ = std::move(outcome);
+      showResults();
+      updateActions();
+    }
   });
   connect(runner_, &FitRunner::failed, this, [this](const QString& message) {
     panel_->setRunning(false);
@@ -183,9 +192,10 @@ void FittingUi::updateActions() {
       (job_ || (case_source_ && marked_case_ready_)) && !running && !loader_->isLoading();
   run_action_->setEnabled(can_run);
   cancel_action_->setEnabled(running);
-  export_menu_->setEnabled(job_fitted_ && !running);
-  label_map_action_->setEnabled(job_fitted_ && !running && scene_->volume());
-  high_resolution_action_->setEnabled(job_fitted_ && !running && fitted_high_resolution_);
+  const bool result = accepted_ && !running;
+  export_menu_->setEnabled(result);
+  label_map_action_->setEnabled(result && scene_->volume());
+  high_resolution_action_->setEnabled(result && accepted_->high_resolution);
   panel_->runButton()->setEnabled(can_run);
 }
 
@@ -202,6 +212,10 @@ bool FittingUi::openFitCase(const QString& path) {
         QString("Could not open the fit case.\n%1").arg(QString::fromStdString(error.what())));
     return false;
   }
+  // Another case: nothing to export until it is fitted.
+  accepted_.reset();
+  pending_.reset();
+  showResults();
   return startLoading(std::move(fit_case), false);
 }
 
@@ -249,7 +263,6 @@ void FittingUi::finishLoading(const QString& notes) {
 bool FittingUi::setJob(FitJob job) {
   if (runner_->isRunning() || !job.input) return false;
   job_ = std::make_unique<FitJob>(std::move(job));
-  job_fitted_ = false;
   const Mesh& tets = job_->input->tet_mesh;
   review_->showTemplate(tets, QFileInfo(QString::fromStdString(job_->fit_case.path)).fileName());
   panel_->settingsForm()->setSettings(
@@ -298,7 +311,6 @@ void FittingUi::useMarkers(FitCase fit_case) {
   job_->input = std::make_shared<const FitInput>(
       fit_input(marked, job_->input->tet_mesh, job_->input->initial_s));
   job_->fit_case = std::move(marked);
-  job_fitted_ = false;
   showJobSummary();
 }
 
@@ -325,10 +337,65 @@ bool FittingUi::startRun() {
   review_->showShape(job_->input->tet_mesh.vertices);
   plots_->startFit(job_->input->tet_mesh);
   if (!runner_->start(job_->input, panel_->settingsForm()->settings())) return false;
-  fitted_case_ = std::make_unique<FitCase>(job_->fit_case);
-  fitted_case_->settings = runner_->settings();
+  auto fitted_case = std::make_shared<FitCase>(job_->fit_case);
+  fitted_case->settings = runner_->settings();
+  fitted_case_ = std::move(fitted_case);
   fitted_high_resolution_ = job_->high_resolution;
   return true;
+}
+
+void FittingUi::accept(FitOutcome outcome) {
+  accepted_ = std::move(outcome);
+  pending_.reset();
+  showResults();
+  updateActions();
+  emit resultAccepted();
+}
+
+void FittingUi::setAcceptedResult(std::optional<FitOutcome> outcome) {
+  accepted_ = std::move(outcome);
+  pending_.reset();
+  if (accepted_ && accepted_->stored() && !runner_->isRunning()) {
+    // "<organ>/fit-N", from where the files are.
+    const QFileInfo folder(QFileInfo(QString::fromStdString(accepted_->files.surface)).path());
+    review_->showSavedResult(accepted_->input->tet_mesh, *accepted_->result,
+                             QFileInfo(folder.path()).fileName() + "/" + folder.fileName());
+  }
+  showResults();
+  updateActions();
+}
+
+void FittingUi::usePending() {
+  if (pending_) accept(std::move(*pending_));
+}
+
+void FittingUi::keepAccepted() {
+  if (!pending_) return;
+  pending_.reset();
+  review_->showResult(*accepted_->result);
+  showResults();
+  updateActions();
+  window_->statusBar()->showMessage("Kept the result; the cancelled run is dropped.");
+}
+
+void FittingUi::showResults() {
+  panel_->showResults(accepted_ ? accepted_->result.get() : nullptr,
+                      pending_ ? pending_->result.get() : nullptr);
+}
+
+void FittingUi::clear() {
+  review_->clear();
+  job_.reset();
+  next_case_.reset();
+  run_when_loaded_ = false;
+  accepted_.reset();
+  pending_.reset();
+  fitted_case_.reset();
+  fitted_high_resolution_.reset();
+  panel_->setJobName({});
+  panel_->showLoading({});
+  showResults();
+  updateActions();
 }
 
 void FittingUi::cancelFit() {
@@ -338,12 +405,15 @@ void FittingUi::cancelFit() {
 }
 
 bool FittingUi::exportResult(const QString& path) {
-  if (!job_fitted_ || runner_->isRunning()) {
+  if (!accepted_ || runner_->isRunning()) {
     reportError("No fit result to export yet: run a fit first.");
     return false;
   }
   try {
-    export_fit_result(path.toStdString(), *runner_->input(), runner_->result());
+    if (accepted_->stored())
+      export_saved_result(path.toStdString(), accepted_->files);
+    else
+      export_fit_result(path.toStdString(), *accepted_->input, *accepted_->result);
   } catch (const std::exception& error) {
     reportError(QString("Could not export the result.\n%1").arg(error.what()));
     return false;
@@ -353,15 +423,15 @@ bool FittingUi::exportResult(const QString& path) {
 }
 
 bool FittingUi::exportHighResolution(const QString& path) {
-  if (!job_fitted_ || runner_->isRunning() || !fitted_high_resolution_) {
+  if (!accepted_ || runner_->isRunning() || !accepted_->high_resolution) {
     reportError(
         "No high-resolution surface to export: fit a case that names one "
         "(\"high_resolution_surface\").");
     return false;
   }
   try {
-    export_high_resolution_result(path.toStdString(), *runner_->input(), runner_->result(),
-                                  *fitted_high_resolution_);
+    export_high_resolution_result(path.toStdString(), *accepted_->input, *accepted_->result,
+                                  *accepted_->high_resolution);
   } catch (const std::exception& error) {
     reportError(QString("Could not export the high-resolution surface.\n%1").arg(error.what()));
     return false;
@@ -372,12 +442,12 @@ bool FittingUi::exportHighResolution(const QString& path) {
 }
 
 bool FittingUi::exportLabelMap(const QString& path) {
-  if (!job_fitted_ || runner_->isRunning() || !scene_->volume()) {
+  if (!accepted_ || runner_->isRunning() || !scene_->volume()) {
     reportError("A label map needs a fit result and an open scan (its grid).");
     return false;
   }
   try {
-    export_fit_label_map(path.toStdString(), *runner_->input(), runner_->result(),
+    export_fit_label_map(path.toStdString(), *accepted_->input, *accepted_->result,
                          *scene_->volume());
   } catch (const std::exception& error) {
     reportError(QString("Could not export the label map.\n%1").arg(error.what()));
@@ -389,13 +459,20 @@ bool FittingUi::exportLabelMap(const QString& path) {
 }
 
 bool FittingUi::exportReport(const QString& path) {
-  if (!job_fitted_ || runner_->isRunning()) {
+  if (!accepted_ || runner_->isRunning()) {
     reportError("No fit result to report yet: run a fit first.");
     return false;
   }
+  if (accepted_->stored() && accepted_->files.report.empty()) {
+    reportError("The saved result has no report.json to export.");
+    return false;
+  }
   try {
-    export_fit_report(path.toStdString(), *fitted_case_, *runner_->input(), runner_->result(),
-                      runner_->seconds());
+    if (accepted_->stored())
+      export_saved_report(path.toStdString(), accepted_->files.report);
+    else
+      export_fit_report(path.toStdString(), *accepted_->fit_case, *accepted_->input,
+                        *accepted_->result, accepted_->seconds);
   } catch (const std::exception& error) {
     reportError(QString("Could not write the report.\n%1").arg(error.what()));
     return false;

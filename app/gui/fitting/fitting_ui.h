@@ -3,7 +3,13 @@
 // cancel, progress, settings, overlays) and the Fit plots dock, all driving one FitRunner.
 // MainWindow creates it once, hands it opened cases (setJob) and tells it where Run takes the
 // markers from (setCaseSource: the marker document).
+//
+// A run that ends becomes the result (what Export writes, resultAccepted()) when it finished,
+// or when there is no result yet. A re-fit that was cancelled or diverged does not replace the
+// result: it waits, shown next to it with both errors, until the user uses it or keeps the
+// result (the CLI, with no earlier result to protect, keeps the best shape so far instead).
 #include "app/gui/fitting/fit_job.h"
+#include "app/gui/fitting/fit_outcome.h"
 
 #include <QObject>
 #include <QString>
@@ -52,13 +58,24 @@ class FittingUi : public QObject {
   // the background) and the fit starts once it is there. False when nothing will run.
   bool runFit();
   void cancelFit();
-  // The last fit's result: a surface or tets by the extension, or report.json.
+  // The result (acceptedResult()): a surface or tets by the extension, or report.json.
   bool exportResult(const QString& path);
   bool exportReport(const QString& path);
-  // The case's high-resolution surface carried by the last fit (OBJ keeps its UVs).
+  // The case's high-resolution surface carried by the result's run (OBJ keeps its UVs).
   bool exportHighResolution(const QString& path);
   // The result surface voxelized on the open scan's grid, as NIfTI (.nii, .nii.gz).
   bool exportLabelMap(const QString& path);
+
+  // The result, and the run waiting for the user's choice next to it; null: none.
+  const FitOutcome* acceptedResult() const { return accepted_ ? &*accepted_ : nullptr; }
+  const FitOutcome* pendingResult() const { return pending_ ? &*pending_ : nullptr; }
+  // The result to export and to compare a re-fit with becomes `outcome` (another organ's, a
+  // reopened project's, or the result with the files it was saved as); nothing waits any more.
+  void setAcceptedResult(std::optional<FitOutcome> outcome);
+  void usePending();    // the waiting run becomes the result
+  void keepAccepted();  // the waiting run is dropped, the views show the result again
+  // A clean case: no job, no result (not while a fit runs or a template loads).
+  void clear();
 
   const FitJob* job() const { return job_ ? job_.get() : nullptr; }
   FitRunner* runner() const { return runner_; }
@@ -71,6 +88,10 @@ class FittingUi : public QObject {
   QMenu* fitMenu() const { return fit_menu_; }
   QString lastError() const { return last_error_; }
 
+ signals:
+  // acceptedResult() is a run that has not been saved yet (it finished, or the user used it).
+  void resultAccepted();
+
  private:
   void createMenus(QMenu* file_menu);
   void createDocks();
@@ -82,6 +103,8 @@ class FittingUi : public QObject {
   bool startNextCase();  // false: none waiting
   bool startRun();
   void showJobSummary();
+  void accept(FitOutcome outcome);
+  void showResults();
   void chooseExport(const QString& title, const QString& filter,
                     bool (FittingUi::*save)(const QString&));
   void updateActions();
@@ -106,9 +129,9 @@ class FittingUi : public QObject {
   CaseSource case_source_;
   bool marked_case_ready_ = false;
   std::unique_ptr<FitJob> job_;
-  std::unique_ptr<FitCase> fitted_case_;  // the case of the runner's last fit
+  std::shared_ptr<const FitCase> fitted_case_;  // the case of the runner's last fit
   std::shared_ptr<const EmbeddedSurface> fitted_high_resolution_;  // that case's; null: none
-  bool job_fitted_ = false;             // the runner's result is a fit of the current job
+  std::optional<FitOutcome> accepted_, pending_;
   bool run_when_loaded_ = false;        // Run asked for the template being loaded
   std::unique_ptr<FitCase> next_case_;  // opened while another template was loading
   int iterations_done_ = 0;
