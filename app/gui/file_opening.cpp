@@ -2,6 +2,8 @@
 #include "app/gui/demo_files.h"
 #include "app/gui/dicom_series_dialog.h"
 #include "app/gui/file_kinds.h"
+#include "app/gui/fitting/fit_runner.h"
+#include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/main_window.h"
 #include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
@@ -45,6 +47,39 @@ QStringList to_qt(const std::vector<std::string>& lines) {
 }
 
 }  // namespace
+
+bool MainWindow::openScan(const QString& path, const QString& series_uid) {
+  if (!scan_path_.isEmpty()) {
+    if (QFileInfo(path).absoluteFilePath() == scan_path_ && series_uid == scan_series_uid_) {
+      statusBar()->showMessage(QString("%1 is open already").arg(path), 8000);
+      return true;
+    }
+    // Another scan is another patient: nothing of this case may float over it.
+    if (!closeCase()) return false;
+  }
+  return openVolume(path, series_uid);
+}
+
+bool MainWindow::closeCase() {
+  if (fitting_->runner()->isRunning() || fitting_->isLoading()) {
+    reportError(
+        "A fit is running or a template is loading: cancel it or wait before closing "
+        "the case.");
+    return false;
+  }
+  if (!session_->closeCase()) return false;
+  fitting_->clear();
+  result_organ_.clear();
+  statusBar()->showMessage("Closed the case.", 8000);
+  return true;
+}
+
+void MainWindow::closeScan() {
+  scan_path_.clear();
+  scan_series_uid_.clear();
+  scene_->setVolume(nullptr);
+  setWindowTitle("PlasticFit[*]");
+}
 
 bool MainWindow::openVolume(const QString& path, const QString& series_uid) {
   std::shared_ptr<Volume> volume;
@@ -95,7 +130,7 @@ bool MainWindow::openMesh(const QString& path, const QString& name) {
 bool MainWindow::openPath(const QString& path) {
   switch (file_kind(path)) {
     case FileKind::Volume:
-      return openVolume(path);
+      return openScan(path);
     case FileKind::Mesh:
       return openMesh(path);
     case FileKind::Project:
@@ -117,7 +152,12 @@ bool MainWindow::openDemo() {
                  demo_folder_candidates(QCoreApplication::applicationDirPath()).join('\n')));
     return false;
   }
-  scene_->removeAllMeshes();
+  if (scan_path_ == QFileInfo(demo.scan).absoluteFilePath() &&
+      marking_->document()->organIndex(demo_mesh_name) >= 0) {
+    statusBar()->showMessage("The demo is open already.", 8000);
+    return true;
+  }
+  if ((!scan_path_.isEmpty() || scene_->meshCount() > 0) && !closeCase()) return false;
   if (!openVolume(demo.scan) || !openMesh(demo.mesh)) return false;
   if (demo.icp.isEmpty()) return true;
   // The brain's ICP markers, so that Fit > Run works at once.
@@ -127,7 +167,7 @@ bool MainWindow::openDemo() {
 
 void MainWindow::chooseVolume() {
   const QString path = QFileDialog::getOpenFileName(this, "Open scan", {}, volume_file_filter());
-  if (!path.isEmpty()) openVolume(path);
+  if (!path.isEmpty()) openScan(path);
 }
 
 void MainWindow::chooseDicomFolder() {
@@ -147,7 +187,7 @@ void MainWindow::chooseDicomFolder() {
     uid = choose_dicom_series(series, this);
     if (uid.isEmpty()) return;
   }
-  openVolume(folder, uid);
+  openScan(folder, uid);
 }
 
 void MainWindow::chooseMeshes() {

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     if (!crashed.isEmpty()) window.session()->offerRestore(crashed, !arguments.restore);
     if (arguments.demo) window.openDemo();
     if (!arguments.project.isEmpty()) window.session()->openProject(arguments.project);
-    if (!arguments.volume.isEmpty()) window.openVolume(arguments.volume);
+    if (!arguments.volume.isEmpty()) window.openScan(arguments.volume);
     for (const QString& mesh : arguments.meshes) window.openMesh(mesh);
     if (!arguments.test_script.isEmpty()) pf::run_test_script(window, arguments.test_script);
   });

@@ -78,6 +78,13 @@ MainWindow::MainWindow(QWidget* parent)
   createSeparation();
   fitting_->setCaseSource([this] { return markedFitCase(); });
   connect(fitting_->runner(), &FitRunner::finished, this, &MainWindow::showFitErrors);
+  connect(fitting_, &FittingUi::resultAccepted, this, &MainWindow::recordFit);
+  const auto show_active_result = [this] {
+    const int organ = marking_->tools()->activeOrgan();
+    if (organ >= 0) showOrganResult(marking_->document()->organName(organ).toStdString());
+  };
+  connect(marking_->document(), &MarkerDocument::organsChanged, this, show_active_result);
+  connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, show_active_result);
   const auto update_marked_case = [this] {
     const int organ = marking_->tools()->activeOrgan();
     fitting_->setMarkedCaseReady(organ >= 0 && !marking_->document()->markerSet(organ).empty());
@@ -117,6 +124,8 @@ void MainWindow::createMenus() {
   recent_menu_ = file->addMenu("&Recent files");
   updateRecentMenu();
   file->addAction("Open d&emo", this, &MainWindow::openDemo);
+  file->addAction("C&lose case", this, &MainWindow::closeCase, QKeySequence::Close)
+      ->setObjectName("close_case");
   fitting_ = new FittingUi(this, scene_, file);
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);

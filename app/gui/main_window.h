@@ -47,12 +47,23 @@ class MainWindow : public QMainWindow {
   QString scanSeriesUid() const { return scan_series_uid_; }
 
   // Each returns false after telling the user why (a message box naming the file).
+  // A scan as the user opens it (menus, command line, drops, recent files): another patient's
+  // scan closes the open case first (closeCase(), which asks); the open scan again changes
+  // nothing.
+  bool openScan(const QString& path, const QString& series_uid = {});
+  // The scan into the open case as it is (a project's, the demo's).
   bool openVolume(const QString& path, const QString& series_uid = {});
   // The mesh is named `name` in the views, the marker document and the project (default: a
   // name made unique from the file's).
   bool openMesh(const QString& path, const QString& name = {});
   bool openPath(const QString& path);  // a scan, a mesh or a project, by its name
+  // The demo case: a clean case (closeCase() first); nothing happens when it is open already.
   bool openDemo();
+  // File > Close case: asks to save unsaved changes, then an empty case (no scan, meshes,
+  // markers, undo history or fit). False: cancelled, or a fit is running or loading.
+  bool closeCase();
+  // Only the scan goes (the session's part of closing a case).
+  void closeScan();
   // A `plasticfit-cli fit` case (folder or JSON): its template and markers into the marker
   // document, and the fit job.
   bool openFitCase(const QString& path);
@@ -83,6 +94,11 @@ class MainWindow : public QMainWindow {
   // The finished fit's per-marker errors into the marker list, when the markers are still
   // those that were fitted.
   void showFitErrors();
+  // The fit dock's result becomes `organ`'s saved one (what Export writes and a re-fit is
+  // compared with); kept when it already is.
+  void showOrganResult(const std::string& organ);
+  // The fit dock's new result is saved beside the project and becomes the organ's.
+  void recordFit();
   void createSeparation();
   void updateRecentMenu();
   void showHovered(const Eigen::Vector3d& lps);
@@ -103,6 +119,7 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* messages_view_ = nullptr;
   QStringList messages_;
   std::string fitted_organ_;  // empty: the last run did not fit the marker document
+  std::string result_organ_;  // whose result the fit dock holds
   MarkerSet fitted_markers_;
 };
 

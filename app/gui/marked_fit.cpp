@@ -1,6 +1,7 @@
 // MainWindow: marking and fitting together. A fit case opens into both the marker document and
-// the fit job; Fit > Run fits the active organ's markers as they are now, and the fit's
-// per-marker errors come back to the marker list.
+// the fit job; Fit > Run fits the active organ's markers as they are now, the fit's per-marker
+// errors come back to the marker list, and the organ's result is saved with the project.
+#include "app/gui/fitting/fit_outcome.h"
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/main_window.h"
@@ -34,7 +35,12 @@ bool same_markers(const MarkerSet& a, const MarkerSet& b) {
 }  // namespace
 
 bool MainWindow::openFitCase(const QString& path) {
-  return marking_->openFitCase(path) && fitting_->openFitCase(path);
+  if (!marking_->openFitCase(path) || !fitting_->openFitCase(path)) return false;
+  // A case opened again is its organ again, with its result.
+  result_organ_.clear();
+  const int organ = marking_->tools()->activeOrgan();
+  if (organ >= 0) showOrganResult(marking_->document()->organName(organ).toStdString());
+  return true;
 }
 
 void MainWindow::chooseFitCase() {
@@ -73,7 +79,44 @@ std::optional<FitCase> MainWindow::markedFitCase() {
     }
   fitted_organ_ = name.toStdString();
   fitted_markers_ = std::move(markers);
+  showOrganResult(fitted_organ_);
   return fit_case;
+}
+
+void MainWindow::showOrganResult(const std::string& organ) {
+  if (fitting_->runner()->isRunning()) return;  // the running fit's organ keeps its result
+  const OrganResult files = session_->organResult(organ);
+  const FitOutcome* held = fitting_->acceptedResult();
+  if (organ == result_organ_ && (held ? held->files.surface : std::string()) == files.surface)
+    return;
+  result_organ_ = organ;
+  if (files.surface.empty()) {
+    fitting_->setAcceptedResult(std::nullopt);
+    return;
+  }
+  try {
+    fitting_->setAcceptedResult(read_fit_outcome(files));
+  } catch (const std::exception& error) {
+    fitting_->setAcceptedResult(std::nullopt);
+    reportError(QString("The saved fit result of %1 cannot be read; fit it again.\n%2")
+                    .arg(QString::fromStdString(organ), error.what()));
+  }
+}
+
+void MainWindow::recordFit() {
+  if (fitted_organ_.empty()) return;  // a case fitted as it was opened: no organ to save it with
+  FitOutcome outcome = *fitting_->acceptedResult();
+  const QString folder = session_->newResultFolder(fitted_organ_);
+  try {
+    outcome.files = save_fit_outcome(outcome, folder.toStdString());
+  } catch (const std::exception& error) {
+    reportError(QString("The fit result of %1 could not be saved (export it before closing).\n%2")
+                    .arg(QString::fromStdString(fitted_organ_), error.what()));
+    return;
+  }
+  result_organ_ = fitted_organ_;
+  fitting_->setAcceptedResult(outcome);
+  session_->setOrganResults({{fitted_organ_, outcome.files}});
 }
 
 void MainWindow::showFitErrors() {

@@ -264,8 +264,20 @@ bool MarkingWorkbench::openFitCase(const QString& path) {
   }
   const QString template_path = QString::fromStdString(fit_case.template_path);
   const QFileInfo case_file(path);
-  const QString name =
-      uniqueMeshName(case_file.isDir() ? QDir(path).dirName() : case_file.absoluteDir().dirName());
+  const QString wanted =
+      case_file.isDir() ? QDir(path).dirName() : case_file.absoluteDir().dirName();
+  // The same case again is its organ again: its template and markers are not added twice.
+  for (int organ = 0; organ < document_->organCount(); ++organ) {
+    const QString open = document_->organName(organ);
+    if ((open == wanted || open.startsWith(wanted + " (")) &&
+        QFileInfo(meshFile(open)).canonicalFilePath() ==
+            QFileInfo(template_path).canonicalFilePath()) {
+      tools_->setActiveOrgan(organ);
+      emit message(QString("Fit case %1 is open already (%2)").arg(path, open));
+      return true;
+    }
+  }
+  const QString name = uniqueMeshName(wanted);
   if (!open_mesh_(template_path, name)) return false;
   const int organ = document_->addOrgan(name);
   tools_->setActiveOrgan(organ);

@@ -5,6 +5,7 @@
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/marker_set_edit.h"
+#include "io/file_error.h"
 #include "io/project/journal.h"
 #include "viewers/viewer_scene.h"
 
@@ -20,13 +21,47 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <exception>
+#include <iterator>
 
 namespace pf {
 namespace {
 
 QString journals_folder() {
   return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/journals";
+}
+
+// Where the fits of never-saved cases are kept (results/unsaved-*/).
+QString unsaved_results_folder() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/results";
+}
+
+QString new_unsaved_name() {
+  return QString("unsaved-%1-%2")
+      .arg(QCoreApplication::applicationPid())
+      .arg(QDateTime::currentMSecsSinceEpoch());
+}
+
+// base/<organ>/fit-N with the first N not there yet: a fit never replaces another's files,
+// which a saved project or the journal may still name.
+QString first_free_fit_folder(const QString& base, const std::string& organ) {
+  const QString organ_folder = base + "/" + QString::fromStdString(organ_file_stem(organ));
+  for (int n = 1;; ++n) {
+    const QString folder = QString("%1/fit-%2").arg(organ_folder).arg(n);
+    if (!QFileInfo::exists(folder)) return folder;
+  }
+}
+
+bool is_inside(const std::string& path, const QString& folder) {
+  return QFileInfo(QString::fromStdString(path))
+      .absoluteFilePath()
+      .startsWith(QDir(folder).absolutePath() + "/");
+}
+
+std::size_t marker_count(const Organ& organ) {
+  return organ.markers.landmarks.size() + organ.markers.icp.size() +
+         organ.markers.attachments.size() + (organ.unfinished_landmark ? 1 : 0);
 }
 
 MarkerDocument::Organ document_organ(const Organ& organ) {
@@ -74,7 +109,7 @@ Organ marked_organ(const MarkerDocument& document, int organ) {
 }  // namespace
 
 ProjectSession::ProjectSession(MainWindow* window, MarkingWorkbench* marking)
-    : QObject(window), window_(window), marking_(marking) {
+    : QObject(window), window_(window), marking_(marking), unsaved_name_(new_unsaved_name()) {
   MarkerDocument* document = marking->document();
   connect(document, &MarkerDocument::markersChanged, this, [this](int organ) {
     if (!loading_) journalMarkers(organ);
@@ -153,11 +188,50 @@ Project ProjectSession::currentProject() const {
 }
 
 void ProjectSession::setOrganResults(const std::map<std::string, OrganResult>& results) {
-  for (Organ& organ : saved_.organs) {
-    const auto found = results.find(organ.name);
-    if (found != results.end()) organ.result = found->second;
+  // saved_ holds what the app keeps nowhere else: an organ not saved yet gets its entry here.
+  for (const auto& [name, result] : results) {
+    auto organ = std::find_if(saved_.organs.begin(), saved_.organs.end(),
+                              [&name = name](const Organ& o) { return o.name == name; });
+    if (organ == saved_.organs.end()) {
+      saved_.organs.emplace_back();
+      organ = std::prev(saved_.organs.end());
+      organ->name = name;
+    }
+    organ->result = result;
+    unsaved_fits_.insert(name);
   }
   setStructureChanged();
+}
+
+OrganResult ProjectSession::organResult(const std::string& organ) const {
+  for (const Organ& saved : saved_.organs)
+    if (saved.name == organ) return saved.result;
+  return {};
+}
+
+QString ProjectSession::newResultFolder(const std::string& organ) const {
+  return first_free_fit_folder(project_path_.empty()
+                                   ? unsaved_results_folder() + "/" + unsaved_name_
+                                   : QFileInfo(projectPath()).absolutePath() + "/results",
+                               organ);
+}
+
+void ProjectSession::adoptResults(Project& project, const QString& path) const {
+  const QString base = QFileInfo(path).absolutePath() + "/results";
+  for (Organ& organ : project.organs) {
+    if (!is_inside(organ.result.surface, unsaved_results_folder())) continue;
+    const QString folder = first_free_fit_folder(base, organ.name);
+    QDir().mkpath(folder);
+    for (std::string* file :
+         {&organ.result.surface, &organ.result.tet_mesh, &organ.result.report}) {
+      const QString from = QString::fromStdString(*file);
+      const QString to = folder + "/" + QFileInfo(from).fileName();
+      if (!QFile::copy(from, to))
+        throw FileError(to.toStdString(), "cannot be written (the fit result of '" + organ.name +
+                                              "' from " + file->c_str() + ")");
+      *file = to.toStdString();
+    }
+  }
 }
 
 void ProjectSession::startJournal(bool resume, const std::string& path) {
@@ -176,10 +250,7 @@ void ProjectSession::startJournal(bool resume, const std::string& path) {
 void ProjectSession::journal(const ProjectEdit& edit) {
   if (!journal_) {
     const std::string path =
-        project_path_.empty() ? (journals_folder() + QString("/unsaved-%1-%2.journal")
-                                                         .arg(QCoreApplication::applicationPid())
-                                                         .arg(QDateTime::currentMSecsSinceEpoch()))
-                                    .toStdString()
+        project_path_.empty() ? (journals_folder() + "/" + unsaved_name_ + ".journal").toStdString()
                               : journal_path_for(project_path_);
     QDir().mkpath(QFileInfo(QString::fromStdString(path)).path());
     startJournal(false, path);
@@ -268,12 +339,17 @@ void ProjectSession::applyProject(const Project& project) {
 bool ProjectSession::saveProject(const QString& path) {
   Project project = currentProject();
   try {
+    adoptResults(project, path);
     save_project(path.toStdString(), project);
   } catch (const std::exception& e) {
     window_->reportError(
         QString("Could not save the project.\n%1").arg(QString::fromStdString(e.what())));
     return false;
   }
+  // The fits of the case never saved are copies beside the project now.
+  if (project_path_.empty())
+    QDir(unsaved_results_folder() + "/" + unsaved_name_).removeRecursively();
+  unsaved_fits_.clear();
   project_path_ = QFileInfo(path).absoluteFilePath().toStdString();
   saved_ = project;
   if (journal_)
@@ -301,12 +377,7 @@ bool ProjectSession::saveAs() {
 }
 
 bool ProjectSession::openProject(const QString& path) {
-  if (isModified()) {
-    const auto answer = QMessageBox::question(
-        window_, "PlasticFit", "Save the changes to the current project first?",
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return false;
-  }
+  if (!saveOrDiscard("Save the changes to the current project first?")) return false;
   const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
   if (journal_has_unsaved_edits(journal_path_for(file))) {
     const auto answer = QMessageBox::question(
@@ -332,6 +403,7 @@ bool ProjectSession::openProject(const QString& path) {
   journal_.reset();
   project_path_ = file;
   saved_ = project;
+  unsaved_fits_.clear();
   applyProject(project);
   startJournal(false, journal_path_for(file));
   structure_changed_ = false;
@@ -384,28 +456,71 @@ bool ProjectSession::restoreJournal(const QString& journal_file) {
   journal_.reset();
   project_path_ = restored.project_path;
   saved_ = restored.project;
+  unsaved_fits_.clear();
   applyProject(restored.project);
   startJournal(true, journal_file.toStdString());
   structure_changed_ = true;
   rememberJournaled();
-  window_->statusBarMessage(
-      QString("Restored %1 unsaved edit(s) from %2").arg(restored.edits).arg(journal_file));
+  // What the user recognises, not the journal's edits; the undo history is not in the journal.
+  std::size_t markers = 0, fits = 0;
+  for (const Organ& organ : restored.project.organs) {
+    markers += marker_count(organ);
+    fits += organ.result.surface.empty() ? 0 : 1;
+  }
+  window_->statusBarMessage(QString("Restored %1 marker(s) and %2 fit result(s) from %3. Undo "
+                                    "starts here: changes made before the restore cannot be "
+                                    "undone.")
+                                .arg(markers)
+                                .arg(fits)
+                                .arg(journal_file));
   emit modifiedChanged(true);
   return true;
 }
 
-bool ProjectSession::confirmClose() {
-  if (isModified()) {
-    const auto answer = QMessageBox::question(
-        window_, "PlasticFit", "The project has unsaved changes. Save them before closing?",
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return false;
+bool ProjectSession::saveOrDiscard(const QString& question) {
+  if (!isModified()) return true;
+  QString text = question;
+  if (!unsaved_fits_.empty()) {
+    QStringList organs;
+    for (const std::string& organ : unsaved_fits_) organs << QString::fromStdString(organ);
+    text = QString("The fit result of %1 is not saved with the project yet.\n%2")
+               .arg(organs.join(", "), question);
   }
+  const auto answer = QMessageBox::question(
+      window_, "PlasticFit", text, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  return answer == QMessageBox::Discard || (answer == QMessageBox::Save && save());
+}
+
+bool ProjectSession::confirmClose() {
+  if (!saveOrDiscard("The project has unsaved changes. Save them before closing?")) return false;
   endSession();
   return true;
 }
 
+bool ProjectSession::closeCase() {
+  if (!saveOrDiscard("The case has unsaved changes. Save them before closing it?")) return false;
+  endSession();
+  loading_ = true;
+  window_->scene()->removeAllMeshes();
+  marking_->document()->restore({});
+  window_->closeScan();
+  loading_ = false;
+  journal_.reset();
+  project_path_.clear();
+  unsaved_name_ = new_unsaved_name();
+  saved_ = {};
+  journaled_.clear();
+  unsaved_fits_.clear();
+  structure_changed_ = false;
+  journal_needs_project_ = false;
+  emit modifiedChanged(false);
+  return true;
+}
+
 void ProjectSession::endSession() {
+  // A case never saved was discarded: its fits go with its journal.
+  if (project_path_.empty())
+    QDir(unsaved_results_folder() + "/" + unsaved_name_).removeRecursively();
   if (journal_) {
     if (project_path_.empty()) {
       const QString path = journalPath();
