@@ -30,3 +30,19 @@ vtk_module_autoinit(TARGETS test_gui_marked_fit MODULES ${VTK_LIBRARIES})
 add_test(NAME gui_marked_fit
   COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_marked_fit>)
 set_tests_properties(gui_marked_fit PROPERTIES TIMEOUT 300 LABELS gui)
+
+# Nothing of a clinician's work is lost, no two patients mix: fits saved with the project and
+# restored, a clean case per scan, a cancelled re-fit that keeps the result; and the app killed
+# while it fits and after a fit (through plasticfit --test-script), then restarted.
+add_executable(test_gui_case_safety test_gui_case_safety.cpp)
+set_target_properties(test_gui_case_safety PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_gui_case_safety PRIVATE
+  PLASTICFIT_TEST_OUTPUT="${PLASTICFIT_TEST_OUTPUT}"
+  PLASTICFIT_APP="$<TARGET_FILE:plasticfit>")
+add_dependencies(test_gui_case_safety plasticfit)
+target_link_libraries(test_gui_case_safety PRIVATE pf_gui_app pf_io_markers pf_io_mesh
+  pf_io_volume pf_io_project pf_test_support Qt5::Test ${VTK_LIBRARIES} pf_warnings)
+vtk_module_autoinit(TARGETS test_gui_case_safety MODULES ${VTK_LIBRARIES})
+add_test(NAME gui_case_safety
+  COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_gui_case_safety>)
+set_tests_properties(gui_case_safety PROPERTIES TIMEOUT 600 LABELS gui)

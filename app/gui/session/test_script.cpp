@@ -1,5 +1,7 @@
 #include "app/gui/session/test_script.h"
 
+#include "app/gui/fitting/fit_runner.h"
+#include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/main_window.h"
 #include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
@@ -14,6 +16,7 @@
 #include <QFile>
 #include <QTextStream>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -59,6 +62,25 @@ void run_test_script(MainWindow& window, const QString& path) {
     QApplication::processEvents();
     if (command == "open-demo") {
       if (!window.openDemo()) fail(line, "the demo did not open");
+    } else if (command == "open-scan" && words.size() == 2) {
+      if (!window.openScan(words[1])) fail(line, "could not open " + words[1]);
+    } else if (command == "open-mesh" && words.size() == 2) {
+      if (!window.openMesh(words[1])) fail(line, "could not open " + words[1]);
+    } else if (command == "import-markers" && words.size() == 2) {
+      if (!window.marking()->importMarkers(words[1])) fail(line, "could not import " + words[1]);
+    } else if (command == "run-fit" || command == "kill-while-fitting") {
+      FittingUi* fitting = window.fitting();
+      // From the first iteration's report, delivered before the fit's end can be: the fit runs
+      // and nothing of it is saved, however fast it is.
+      if (command == "kill-while-fitting")
+        QObject::connect(fitting->runner(), &FitRunner::progressed, [] { std::raise(SIGKILL); });
+      if (!fitting->runFit()) fail(line, "the fit did not start: " + fitting->lastError());
+      while (fitting->isLoading() || fitting->runner()->isRunning())
+        QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+      if (!fitting->runner()->hasResult()) fail(line, "no fit ended: " + fitting->lastError());
+      if (command == "kill-while-fitting") fail(line, "the fit ended without an iteration");
+    } else if (command == "kill") {
+      std::raise(SIGKILL);
     } else if (command == "tool" && words.size() == 2 && tools.count(words[1])) {
       window.marking()->tools()->setTool(tools.at(words[1]));
     } else if (command == "click" && words.size() == 5) {
