@@ -310,6 +310,29 @@ class GuiCaseSafetyTest : public QObject {
     QVERIFY(max_distance(read_mesh(exported.toStdString()).vertices, shape_of(used)) == 0.0);
   }
 
+  // Issue 16, a crash during a save: the save stops after the marker files, as a kill there
+  // leaves it (the project file's temporary, which io/atomic_file.cpp names <file>.tmp-<pid>,
+  // is blocked by a folder); the restore gives every marker once.
+  void a_save_cut_short_restores_every_marker_once() {
+    openMarkedCase();
+    const QString project = fresh_dir("cut_short") + "/case.plasticfit";
+    QVERIFY(window_->session()->saveProject(project));
+    document()->placeIcpMarker(0, Eigen::Vector3d(0, 0, 14));
+    const QString blocked = project + ".tmp-" + QString::number(QCoreApplication::applicationPid());
+    QVERIFY(QDir().mkpath(blocked));
+    QVERIFY(!window_->session()->saveProject(project));
+    QDir(blocked).removeRecursively();
+    // The marker file holds the new marker; the project file is the old one.
+    const Project on_disk = read_project(project.toStdString());
+    QCOMPARE(read_markups_json(on_disk.organs[0].marker_files.icp).icp.size(), icp_.icp.size() + 1);
+    const QString journal = window_->session()->journalPath();
+
+    window_ = std::make_unique<MainWindow>();  // the old one ends without closing: a crash
+    window_->show();
+    QVERIFY(window_->session()->restoreJournal(journal));
+    QCOMPARE(document()->markers(0, MarkerKind::icp).size(), icp_.icp.size() + 1);
+  }
+
   // Issue 16, crash tests: killed while a fit runs, then right after a fit finished (before
   // any save), each in a case opened after another patient's: the restart brings back every
   // marker and the finished fit, nothing of the other patient. The app kills itself (SIGKILL)

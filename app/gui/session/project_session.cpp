@@ -340,6 +340,10 @@ bool ProjectSession::saveProject(const QString& path) {
   Project project = currentProject();
   try {
     adoptResults(project, path);
+    // The whole project into the journal first: a save cut short (marker files rewritten, the
+    // project file or the journal's restart not reached) must not replay the edits since the
+    // last save onto files that already hold them.
+    journal(SetProject{project});
     save_project(path.toStdString(), project);
   } catch (const std::exception& e) {
     window_->reportError(
