@@ -197,6 +197,7 @@ class GuiCaseSafetyTest : public QObject {
   // Issue 16, 2: another scan asks, and starts a clean case; the open scan again does nothing.
   void another_scan_starts_a_clean_case() {
     openMarkedCase();
+    QVERIFY(window_->marking()->openBoneMesh(template_, "bone"));
     const QString first_journal = window_->session()->journalPath();
 
     QTimer::singleShot(0, this, [] { answer(QMessageBox::Cancel); });
@@ -207,7 +208,7 @@ class GuiCaseSafetyTest : public QObject {
     // The same scan again: no question, nothing added or lost.
     QVERIFY(window_->openScan(scan_));
     QVERIFY(!qobject_cast<QMessageBox*>(QApplication::activeModalWidget()));
-    QCOMPARE(window_->scene()->meshCount(), 1);
+    QCOMPARE(window_->scene()->meshCount(), 2);  // the template and the bone
     QCOMPARE(document()->markers(0, MarkerKind::icp).size(), icp_.icp.size());
 
     QTimer::singleShot(0, this, [] { answer(QMessageBox::Discard); });
@@ -217,6 +218,9 @@ class GuiCaseSafetyTest : public QObject {
     QCOMPARE(document()->organCount(), 0);
     QCOMPARE(document()->undoStack()->count(), 0);
     QVERIFY(!QFile::exists(first_journal));  // discarded: nothing of it is offered at a restart
+    // The first patient's bone is not this patient's: a template of that name is an organ.
+    QVERIFY(window_->openMesh(template_, "bone"));
+    QCOMPARE(document()->organCount(), 1);
 
     QTimer::singleShot(0, this, [] { answer(QMessageBox::Discard); });
     window_->findChild<QAction*>("close_case")->trigger();

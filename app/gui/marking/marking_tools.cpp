@@ -467,6 +467,11 @@ void MarkingTools::setActiveOrgan(int organ) {
 
 void MarkingTools::addBone(const QString& mesh_name) { impl_->bones.insert(mesh_name); }
 
+void MarkingTools::forgetBones() {
+  impl_->bones.clear();
+  impl_->bone_targets.clear();
+}
+
 bool MarkingTools::isBone(const QString& mesh_name) const {
   return impl_->bones.contains(mesh_name);
 }

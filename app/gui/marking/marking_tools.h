@@ -55,6 +55,8 @@ class MarkingTools : public QObject {
   // no organs. Call before the mesh is added to the scene.
   void addBone(const QString& mesh_name);
   bool isBone(const QString& mesh_name) const;
+  // Another case: no mesh is a bone (and no bone has patient targets) until added again.
+  void forgetBones();
   // The patient's bone, same vertex order as the bone `mesh_name`: the targets of its
   // attachments (without it, a bone vertex is its own target). Updates the existing
   // attachments of that bone in one undoable edit. Throws std::invalid_argument when the

@@ -170,6 +170,12 @@ QString MarkingWorkbench::meshFile(const QString& mesh_name) const {
   return mesh_files_.value(mesh_name);
 }
 
+void MarkingWorkbench::forgetMeshes() {
+  mesh_files_.clear();
+  patient_bones_.clear();
+  tools_->forgetBones();
+}
+
 QStringList MarkingWorkbench::boneNames() const {
   QStringList names;
   for (int m = 0; m < scene_->meshCount(); ++m)

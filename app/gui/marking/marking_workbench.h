@@ -48,7 +48,10 @@ class MarkingWorkbench : public QObject {
   // and the meshes into a project).
   void noteMeshFile(const QString& mesh_name, const QString& path);
   QString meshFile(const QString& mesh_name) const;  // absolute; empty: not from a file
-  QStringList boneNames() const;                     // the open bones, in scene order
+  // The scene's meshes are gone (another case): their files and bones are forgotten, so that
+  // nothing of them attaches to a mesh of the same name.
+  void forgetMeshes();
+  QStringList boneNames() const;  // the open bones, in scene order
   QString patientBoneFile(const QString& bone_name) const;
 
   // Files; each returns false after error() with a message naming the file.

@@ -309,8 +309,11 @@ void ProjectSession::setStructureChanged() {
 
 void ProjectSession::applyProject(const Project& project) {
   loading_ = true;
+  // Nothing of the case open before stays: not its meshes, bones, markers or scan.
   window_->scene()->removeAllMeshes();
+  marking_->forgetMeshes();
   marking_->document()->restore({});
+  window_->closeScan();
   if (!project.scan.path.empty())
     window_->openVolume(QString::fromStdString(project.scan.path),
                         QString::fromStdString(project.scan.series_uid));
@@ -504,11 +507,7 @@ bool ProjectSession::confirmClose() {
 bool ProjectSession::closeCase() {
   if (!saveOrDiscard("The case has unsaved changes. Save them before closing it?")) return false;
   endSession();
-  loading_ = true;
-  window_->scene()->removeAllMeshes();
-  marking_->document()->restore({});
-  window_->closeScan();
-  loading_ = false;
+  applyProject({});
   journal_.reset();
   project_path_.clear();
   unsaved_name_ = new_unsaved_name();
