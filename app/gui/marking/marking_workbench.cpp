@@ -170,6 +170,12 @@ QString MarkingWorkbench::meshFile(const QString& mesh_name) const {
   return mesh_files_.value(mesh_name);
 }
 
+void MarkingWorkbench::forgetMeshes() {
+  mesh_files_.clear();
+  patient_bones_.clear();
+  tools_->forgetBones();
+}
+
 QStringList MarkingWorkbench::boneNames() const {
   QStringList names;
   for (int m = 0; m < scene_->meshCount(); ++m)
@@ -264,8 +270,20 @@ bool MarkingWorkbench::openFitCase(const QString& path) {
   }
   const QString template_path = QString::fromStdString(fit_case.template_path);
   const QFileInfo case_file(path);
-  const QString name =
-      uniqueMeshName(case_file.isDir() ? QDir(path).dirName() : case_file.absoluteDir().dirName());
+  const QString wanted =
+      case_file.isDir() ? QDir(path).dirName() : case_file.absoluteDir().dirName();
+  // The same case again is its organ again: its template and markers are not added twice.
+  for (int organ = 0; organ < document_->organCount(); ++organ) {
+    const QString open = document_->organName(organ);
+    if ((open == wanted || open.startsWith(wanted + " (")) &&
+        QFileInfo(meshFile(open)).canonicalFilePath() ==
+            QFileInfo(template_path).canonicalFilePath()) {
+      tools_->setActiveOrgan(organ);
+      emit message(QString("Fit case %1 is open already (%2)").arg(path, open));
+      return true;
+    }
+  }
+  const QString name = uniqueMeshName(wanted);
   if (!open_mesh_(template_path, name)) return false;
   const int organ = document_->addOrgan(name);
   tools_->setActiveOrgan(organ);
