@@ -33,12 +33,13 @@ pf_core_area(geometry
   SOURCES geometry/aabb_tree.cpp geometry/embedded_surface.cpp geometry/material_point.cpp
     geometry/mesh_topology.cpp geometry/rigid_motion.cpp geometry/self_intersections.cpp
     geometry/similarity_transform.cpp geometry/surface_check.cpp geometry/surface_closest_point.cpp
-    geometry/tet_boundary.cpp geometry/tet_quality.cpp
+    geometry/tet_boundary.cpp geometry/tet_quality.cpp geometry/triangle_closest_point.cpp
   DEPENDS types PRIVATE_LIBS CGAL::CGAL)
 
 # Binary masks of a scan, their boundary surfaces and contours, overlap and surface distances.
 pf_core_area(imaging
   SOURCES imaging/binary_mask.cpp imaging/boundary_sampling.cpp imaging/mask_boundary_surface.cpp
+    imaging/mask_comparison.cpp
     imaging/overlap_metrics.cpp imaging/slice_contours.cpp imaging/surface_voxelization.cpp
   DEPENDS types geometry PRIVATE_LIBS CGAL::CGAL)
 

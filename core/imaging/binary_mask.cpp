@@ -1,5 +1,6 @@
 #include "core/imaging/binary_mask.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -128,6 +129,18 @@ Volume to_volume(const BinaryMask& mask) {
   volume.voxels.assign(mask.inside.begin(), mask.inside.end());
   volume.pixel_type = "uint8";
   return volume;
+}
+
+FieldOfView::FieldOfView(const BinaryMask& mask)
+    : lps_to_voxel_(mask.voxel_to_lps.inverse()), size_(mask.size) {}
+
+bool FieldOfView::contains(const Eigen::Vector3d& lps) const {
+  const Eigen::Vector3d ijk = (lps_to_voxel_ * lps.homogeneous()).head<3>();
+  constexpr double kOnBorder = 1e-6;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (ijk[axis] <= -0.5 + kOnBorder || ijk[axis] >= size_[axis] - 0.5 - kOnBorder) return false;
+  }
+  return true;
 }
 
 }  // namespace pf

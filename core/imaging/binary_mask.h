@@ -21,6 +21,18 @@ struct BinaryMask {
   Eigen::Vector3d centroid_lps() const;
 };
 
+// The part of space a mask's grid covers: strictly inside its outer voxel faces (by 1e-6 of a
+// voxel). A mask's boundary on the border is where the scan ends, not the organ.
+class FieldOfView {
+ public:
+  explicit FieldOfView(const BinaryMask& mask);
+  bool contains(const Eigen::Vector3d& lps) const;
+
+ private:
+  Eigen::Matrix4d lps_to_voxel_;
+  std::array<int, 3> size_;
+};
+
 // Voxels whose value is strictly above `threshold`.
 BinaryMask threshold_above(const Volume& volume, float threshold);
 

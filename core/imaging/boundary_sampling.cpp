@@ -11,12 +11,6 @@ namespace pf {
 
 namespace {
 
-struct SliceOutline {
-  std::string name;                  // e.g. "axial-k31"
-  std::vector<Eigen::Vector3d> lps;  // closed polyline
-  double length = 0.0;               // mm
-};
-
 const char* orientation_name(const Eigen::Matrix4d& voxel_to_lps, int axis) {
   Eigen::Index dominant = 0;
   voxel_to_lps.block<3, 1>(0, axis).cwiseAbs().maxCoeff(&dominant);
@@ -24,7 +18,8 @@ const char* orientation_name(const Eigen::Matrix4d& voxel_to_lps, int axis) {
   return names[dominant];
 }
 
-// The first and last slice index along `axis` holding an inside voxel.
+}  // namespace
+
 std::pair<int, int> extent_along(const BinaryMask& mask, int axis) {
   int low = mask.size[axis], high = -1;
   std::size_t v = 0;
@@ -39,7 +34,6 @@ std::pair<int, int> extent_along(const BinaryMask& mask, int axis) {
   return {low, high};
 }
 
-// The outlines of slice `slice` across `axis`, with its in-plane axes in increasing order.
 std::vector<SliceOutline> slice_outlines(const BinaryMask& mask, int axis, int slice,
                                          double min_length) {
   const int u = axis == 0 ? 1 : 0, w = axis == 2 ? 1 : 2;
@@ -75,8 +69,6 @@ std::vector<SliceOutline> slice_outlines(const BinaryMask& mask, int axis, int s
   }
   return outlines;
 }
-
-}  // namespace
 
 std::vector<MarkerPoint> sample_boundary_points(const BinaryMask& organ,
                                                 const BoundarySamplingOptions& options) {

@@ -5,9 +5,30 @@
 #include "core/imaging/binary_mask.h"
 #include "core/types/markers.h"
 
+#include <Eigen/Core>
+
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pf {
+
+// One closed outline of a slice of a mask, through the mid-points between its inside voxels
+// and their outside neighbours in the slice (on the voxel faces), in LPS mm.
+struct SliceOutline {
+  std::string name;                  // e.g. "axial-k31"
+  std::vector<Eigen::Vector3d> lps;  // closed polyline
+  double length = 0.0;               // mm
+};
+
+// The outlines of slice `slice` across voxel axis `axis` (0-2) at least `min_length` mm long,
+// in the fixed order of binary_contours (its in-plane axes in increasing order).
+std::vector<SliceOutline> slice_outlines(const BinaryMask& mask, int axis, int slice,
+                                         double min_length);
+
+// The first and last slice index along voxel axis `axis` holding an inside voxel ((size, -1)
+// for an empty mask).
+std::pair<int, int> extent_along(const BinaryMask& mask, int axis);
 
 struct BoundarySamplingOptions {
   int max_points = 300;

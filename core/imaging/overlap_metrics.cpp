@@ -1,10 +1,12 @@
 #include "core/imaging/overlap_metrics.h"
 
 #include "core/geometry/aabb_tree.h"
+#include "core/geometry/triangle_closest_point.h"
 #include "core/imaging/mask_boundary_surface.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -12,29 +14,6 @@
 namespace pf {
 
 namespace {
-
-// The point of triangle (a, b, c) nearest to p (Ericson, Real-Time Collision Detection 5.1.5).
-Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                          const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denominator = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denominator) + ac * (vc * denominator);
-}
 
 // Nearest-point queries on a triangle surface.
 class SurfaceDistanceField {
@@ -44,7 +23,7 @@ class SurfaceDistanceField {
 
   double distance(const Eigen::Vector3d& p) const {
     const auto [triangle, squared] = tree_.nearest(p, [&](int t) {
-      return (closest_point_on_triangle(p, corner(t, 0), corner(t, 1), corner(t, 2)) - p)
+      return (closest_point_on_triangle(p, corner(t, 0), corner(t, 1), corner(t, 2)).point - p)
           .squaredNorm();
     });
     return std::sqrt(squared);
@@ -71,11 +50,18 @@ struct WeightedDistance {
   double weight = 0.0;  // area in mm^2 the sample stands for; 0 for vertices
 };
 
-// Distances from samples of `from` to the surface `to`, appended to `samples`.
+// Where samples count: everywhere, or only inside a grid's field of view.
+using SampleFilter = std::function<bool(const Eigen::Vector3d&)>;
+
+// Distances from the samples of `from` that `keep` accepts to the surface `to`, appended to
+// `samples`.
 void add_directed_distances(const Mesh& from, const SurfaceDistanceField& to, double spacing,
-                            std::vector<WeightedDistance>& samples) {
+                            const SampleFilter& keep, std::vector<WeightedDistance>& samples) {
+  const auto add = [&](const Eigen::Vector3d& p, double weight) {
+    if (keep(p)) samples.push_back({to.distance(p), weight});
+  };
   for (Eigen::Index v = 0; v < from.vertices.rows(); ++v)
-    samples.push_back({to.distance(from.vertices.row(v).transpose()), 0.0});
+    add(from.vertices.row(v).transpose(), 0.0);
   for (Eigen::Index t = 0; t < from.triangles.rows(); ++t) {
     const Eigen::Vector3d a = from.vertices.row(from.triangles(t, 0)).transpose();
     const Eigen::Vector3d b = from.vertices.row(from.triangles(t, 1)).transpose();
@@ -88,8 +74,8 @@ void add_directed_distances(const Mesh& from, const SurfaceDistanceField& to, do
     for (int r = 0; r < n; ++r) {
       for (int s = 0; r + s < n; ++s) {
         const Eigen::Vector3d base = a + r * u + s * w;
-        samples.push_back({to.distance(base + (u + w) / 3.0), weight});
-        if (r + s + 1 < n) samples.push_back({to.distance(base + 2.0 * (u + w) / 3.0), weight});
+        add(base + (u + w) / 3.0, weight);
+        if (r + s + 1 < n) add(base + 2.0 * (u + w) / 3.0, weight);
       }
     }
   }
@@ -101,28 +87,15 @@ void require_surface(const Mesh& surface, const char* what) {
     throw std::invalid_argument(std::string(what) + " has no triangles");
 }
 
-}  // namespace
-
-double dice_overlap(const BinaryMask& a, const BinaryMask& b) {
-  if (a.size != b.size || !a.voxel_to_lps.isApprox(b.voxel_to_lps, 1e-9) ||
-      a.inside.size() != b.inside.size())
-    throw std::invalid_argument("Dice overlap needs two masks on the same voxel grid");
-  long both = 0, total = 0;
-  for (std::size_t v = 0; v < a.inside.size(); ++v) {
-    both += a.inside[v] != 0 && b.inside[v] != 0;
-    total += (a.inside[v] != 0) + (b.inside[v] != 0);
-  }
-  return total == 0 ? 1.0 : 2.0 * static_cast<double>(both) / static_cast<double>(total);
-}
-
-SurfaceDistances surface_distances(const Mesh& a, const Mesh& b, double sample_spacing_mm) {
+SurfaceDistances pooled_distances(const Mesh& a, const Mesh& b, double sample_spacing_mm,
+                                  const SampleFilter& keep) {
   require_surface(a, "the first surface");
   require_surface(b, "the second surface");
   if (!(sample_spacing_mm > 0.0) || !std::isfinite(sample_spacing_mm))
     throw std::invalid_argument("the sample spacing of surface distances must be positive");
   std::vector<WeightedDistance> samples;
-  add_directed_distances(a, SurfaceDistanceField(b), sample_spacing_mm, samples);
-  add_directed_distances(b, SurfaceDistanceField(a), sample_spacing_mm, samples);
+  add_directed_distances(a, SurfaceDistanceField(b), sample_spacing_mm, keep, samples);
+  add_directed_distances(b, SurfaceDistanceField(a), sample_spacing_mm, keep, samples);
 
   SurfaceDistances result;
   double total_weight = 0.0, weighted_sum = 0.0;
@@ -144,11 +117,46 @@ SurfaceDistances surface_distances(const Mesh& a, const Mesh& b, double sample_s
   return result;
 }
 
+}  // namespace
+
+double dice_overlap(const BinaryMask& a, const BinaryMask& b) {
+  if (a.size != b.size || !a.voxel_to_lps.isApprox(b.voxel_to_lps, 1e-9) ||
+      a.inside.size() != b.inside.size())
+    throw std::invalid_argument("Dice overlap needs two masks on the same voxel grid");
+  long both = 0, total = 0;
+  for (std::size_t v = 0; v < a.inside.size(); ++v) {
+    both += a.inside[v] != 0 && b.inside[v] != 0;
+    total += (a.inside[v] != 0) + (b.inside[v] != 0);
+  }
+  return total == 0 ? 1.0 : 2.0 * static_cast<double>(both) / static_cast<double>(total);
+}
+
+SurfaceDistances surface_distances(const Mesh& a, const Mesh& b, double sample_spacing_mm) {
+  return pooled_distances(a, b, sample_spacing_mm, [](const Eigen::Vector3d&) { return true; });
+}
+
 SurfaceDistances surface_to_mask_distances(const Mesh& surface, const BinaryMask& mask,
-                                           double sample_spacing_mm) {
+                                           double sample_spacing_mm, MaskRegion region) {
   if (mask.count() == 0)
     throw std::invalid_argument("the mask is empty: it has no boundary to measure distances to");
-  return surface_distances(surface, mask_boundary_surface(mask), sample_spacing_mm);
+  Mesh boundary = mask_boundary_surface(mask);
+  if (region == MaskRegion::whole_boundary)
+    return surface_distances(surface, boundary, sample_spacing_mm);
+  const FieldOfView field_of_view(mask);
+  const SampleFilter keep = [&](const Eigen::Vector3d& p) { return field_of_view.contains(p); };
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index t = 0; t < boundary.triangles.rows(); ++t) {
+    const Eigen::Vector3d centroid = (boundary.vertices.row(boundary.triangles(t, 0)) +
+                                      boundary.vertices.row(boundary.triangles(t, 1)) +
+                                      boundary.vertices.row(boundary.triangles(t, 2)))
+                                         .transpose() /
+                                     3.0;
+    if (keep(centroid)) kept.push_back(t);
+  }
+  if (kept.empty())
+    throw std::invalid_argument("the mask has no boundary inside its grid's field of view");
+  boundary.triangles = Triangles(boundary.triangles(kept, Eigen::all));
+  return pooled_distances(surface, boundary, sample_spacing_mm, keep);
 }
 
 }  // namespace pf

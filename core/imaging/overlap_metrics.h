@@ -24,9 +24,20 @@ struct SurfaceDistances {
 // surface without triangles, invalid indices or positions, or a spacing that is not positive.
 SurfaceDistances surface_distances(const Mesh& a, const Mesh& b, double sample_spacing_mm);
 
+// Which part of a mask's boundary is the organ's.
+enum class MaskRegion {
+  whole_boundary,
+  // For an organ cut by the scan's crop planes: the boundary faces on the grid's border are
+  // where the scan ends, not the organ, and a surface beyond the grid cannot be checked; both
+  // are left out of the samples (and the border faces out of the surface measured to).
+  inside_field_of_view,
+};
+
 // The same between a surface and the boundary of a mask (its voxel faces,
-// mask_boundary_surface). Throws std::invalid_argument for an empty mask.
+// mask_boundary_surface). Throws std::invalid_argument for an empty mask (or one with no
+// boundary inside the field of view when that is the region).
 SurfaceDistances surface_to_mask_distances(const Mesh& surface, const BinaryMask& mask,
-                                           double sample_spacing_mm);
+                                           double sample_spacing_mm,
+                                           MaskRegion region = MaskRegion::whole_boundary);
 
 }  // namespace pf

@@ -81,6 +81,27 @@ TEST(OverlapMetrics, SurfaceToMaskBoundary) {
   EXPECT_NEAR(moved.max, 2.0, 1e-9);
 }
 
+// An organ cut by the scan's last slices: the mask's faces on the grid's border are where the
+// scan ends. The box [3, 13]^3 on a grid that ends at z = 8 matches its cut mask inside the
+// field of view, while over the whole boundary the cut face is 5 mm from the box's sides.
+TEST(OverlapMetrics, InsideTheFieldOfViewTheCropFacesDoNotCount) {
+  BinaryMask cut = box_mask(20, 10, {3, 3, 3});
+  cut.size[2] = 8;
+  cut.inside.resize(20 * 20 * 8);
+  const Mesh organ = cube(10, {3, 3, 3});
+  const pf::SurfaceDistances inside =
+      pf::surface_to_mask_distances(organ, cut, 0.5, pf::MaskRegion::inside_field_of_view);
+  EXPECT_NEAR(inside.mean, 0.0, 1e-9);
+  EXPECT_NEAR(inside.max, 0.0, 1e-9);
+  EXPECT_NEAR(pf::surface_to_mask_distances(organ, cut, 0.5).max, 5.0, 1e-9);
+  const pf::SurfaceDistances moved = pf::surface_to_mask_distances(
+      cube(10, {4, 3, 3}), cut, 0.1, pf::MaskRegion::inside_field_of_view);
+  EXPECT_NEAR(moved.max, 1.0, 1e-9);
+  EXPECT_THROW(pf::surface_to_mask_distances(organ, box_mask(20, 20, {0, 0, 0}), 0.5,
+                                             pf::MaskRegion::inside_field_of_view),
+               std::invalid_argument);
+}
+
 TEST(OverlapMetrics, BadInputsAreClearErrors) {
   const BinaryMask empty = box_mask(10, 0, {0, 0, 0});
   EXPECT_THROW(pf::surface_to_mask_distances(cube(1, {0, 0, 0}), empty, 0.5),
