@@ -2,14 +2,16 @@
 // segmentation: Dice overlap on the mask's grid and symmetric surface distances to its boundary.
 #include "app/cli/commands.h"
 #include "app/cli/evaluation_inputs.h"
-#include "core/imaging/overlap_metrics.h"
+#include "core/imaging/mask_comparison.h"
 #include "io/atomic_file.h"
+#include "io/file_error.h"
 
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 namespace pf::cli {
 
@@ -24,17 +26,16 @@ void run_evaluate(const EvaluateArgs& args) {
   if (!args.json.empty()) require_replaceable(args.json);
   const Mesh surface = read_organ_surface(args.surface);
   const BinaryMask organ = read_organ_mask(args.mask);
-  Volume grid;
-  grid.size = organ.size;
-  grid.voxel_to_lps = organ.voxel_to_lps;
-  const BinaryMask labels = label_map_on_grid(surface, args.surface, grid);
-  const double dice = dice_overlap(labels, organ);
-  const SurfaceDistances distances = surface_to_mask_distances(surface, organ, args.sample_mm);
-  const double surface_ml = labels.count() * labels.voxel_volume() / 1000.0;
-  const double mask_ml = organ.count() * organ.voxel_volume() / 1000.0;
+  MaskComparison comparison;
+  try {
+    comparison = compare_surface_with_mask(surface, organ, args.sample_mm);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(args.surface, e.what());  // an open surface: the mask was checked on reading
+  }
+  const SurfaceDistances& distances = comparison.distances;
 
-  std::cout << std::fixed << std::setprecision(4) << "Dice " << dice << " (surface "
-            << std::setprecision(1) << surface_ml << " ml, mask " << mask_ml
+  std::cout << std::fixed << std::setprecision(4) << "Dice " << comparison.dice << " (surface "
+            << std::setprecision(1) << comparison.surface_ml << " ml, mask " << comparison.mask_ml
             << " ml on the mask's grid)\n"
             << std::setprecision(2) << "surface distance: mean " << distances.mean << " mm, 95% "
             << distances.p95 << " mm, max " << distances.max << " mm\n";
@@ -42,9 +43,9 @@ void run_evaluate(const EvaluateArgs& args) {
   const nlohmann::ordered_json json = {
       {"surface", args.surface},
       {"mask", args.mask},
-      {"dice", dice},
-      {"surface_volume_ml", surface_ml},
-      {"mask_volume_ml", mask_ml},
+      {"dice", comparison.dice},
+      {"surface_volume_ml", comparison.surface_ml},
+      {"mask_volume_ml", comparison.mask_ml},
       {"surface_distance_mm",
        {{"mean", distances.mean}, {"p95", distances.p95}, {"max", distances.max}}},
       {"sample_spacing_mm", args.sample_mm},

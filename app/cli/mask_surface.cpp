@@ -160,4 +160,12 @@ Mesh mask_surface(const BinaryMask& input, const MaskSurfaceOptions& options) {
   return mesh;
 }
 
+SimilarityTransform centroid_and_volume_placement(const BinaryMask& own, const BinaryMask& target) {
+  SimilarityTransform placement;
+  placement.scale =
+      std::cbrt((target.count() * target.voxel_volume()) / (own.count() * own.voxel_volume()));
+  placement.translation = target.centroid_lps() - placement.scale * own.centroid_lps();
+  return placement;
+}
+
 }  // namespace pf

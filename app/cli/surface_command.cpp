@@ -38,18 +38,6 @@ Volume sum_of_volumes(const std::vector<std::string>& paths) {
   return sum;
 }
 
-// Moves and uniformly scales the surface so that the solid it bounds (`own`) gets the centroid
-// and the volume of `target`: a first placement of a template over a patient's organ.
-void match_centroid_and_volume(Mesh& mesh, const BinaryMask& own, const BinaryMask& target) {
-  const double scale =
-      std::cbrt((target.count() * target.voxel_volume()) / (own.count() * own.voxel_volume()));
-  const Eigen::RowVector3d from = own.centroid_lps().transpose();
-  const Eigen::RowVector3d to = target.centroid_lps().transpose();
-  mesh.vertices = ((mesh.vertices.rowwise() - from) * scale).rowwise() + to;
-  std::cout << "aligned: scale " << scale << ", centroid moved by " << (to - from).norm()
-            << " mm\n";
-}
-
 void run_surface(const SurfaceArgs& args) {
   const Volume sum = sum_of_volumes(args.inputs);
   const BinaryMask mask = threshold_above(sum, args.threshold);
@@ -57,7 +45,11 @@ void run_surface(const SurfaceArgs& args) {
   if (!args.align_to.empty()) {
     const BinaryMask target = fill_cavities(
         largest_component(threshold_above(read_volume(args.align_to), args.align_threshold)));
-    match_centroid_and_volume(mesh, fill_cavities(largest_component(mask)), target);
+    const BinaryMask own = fill_cavities(largest_component(mask));
+    const SimilarityTransform placement = centroid_and_volume_placement(own, target);
+    mesh.vertices = placement.apply(mesh.vertices);
+    std::cout << "aligned: scale " << placement.scale << ", centroid moved by "
+              << (target.centroid_lps() - own.centroid_lps()).norm() << " mm\n";
   }
   write_mesh(args.output, mesh);
   const SurfaceTopology topology = analyze_surface(mesh.vertices, mesh.triangles);
