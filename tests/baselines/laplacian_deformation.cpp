@@ -17,10 +17,10 @@ Eigen::SparseMatrix<double> smoothness_matrix(const Mesh& surface, Smoothness sm
       cotangent_laplacian(surface.vertices, surface.triangles);
   if (smoothness == Smoothness::harmonic) return laplacian;
   const Eigen::VectorXd areas = vertex_areas(surface.vertices, surface.triangles);
-  const double rho_squared = areas.sum() / (4.0 * M_PI);
+  const double h_squared = areas.mean();
   const Eigen::VectorXd inverse_areas = areas.cwiseInverse();
   const Eigen::SparseMatrix<double> l_over_mass = laplacian * inverse_areas.asDiagonal();
-  return rho_squared * Eigen::SparseMatrix<double>(l_over_mass * laplacian);
+  return h_squared * Eigen::SparseMatrix<double>(l_over_mass * laplacian);
 }
 
 double smoothness_energy(const Eigen::SparseMatrix<double>& q, const Vertices& displacement) {

@@ -3,8 +3,8 @@
 // "On linear variational surface deformation methods"): the displacement d of every vertex
 // minimises a smoothness energy plus the markers as soft constraints,
 //   E(d) = d^T Q d + w sum_k |p_k(x0 + d) - z_k|^2,
-// Q = L (harmonic: the membrane energy) or rho^2 L M^-1 L (biharmonic: thin plate; rho^2 = area
-// / 4 pi, so that w means the same for both and for any organ size). ICP markers are matched
+// Q = L (harmonic: the membrane energy) or h^2 L M^-1 L (biharmonic: thin plate; h^2 the mean
+// vertex area, so that both energies are in mm^2 and w weighs markers alike for both). ICP markers are matched
 // to their nearest points of the deformed surface, re-found after every solve until E stops
 // falling (each solve lowers E for fixed matches and re-finding them lowers it again).
 #include "tests/baselines/surface_markers.h"

@@ -20,3 +20,6 @@ target_link_libraries(bench_estimate PRIVATE pf_test_stretched_box nlohmann_json
   pf_warnings)
 target_compile_definitions(bench_estimate PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:plasticfit-cli>")
 add_dependencies(bench_estimate plasticfit-cli)
+add_executable(bench_real_anatomy bench_real_anatomy.cpp)
+target_link_libraries(bench_real_anatomy PRIVATE pf_anatomy_cases pf_core pf_warnings)
+target_compile_definitions(bench_real_anatomy PRIVATE PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}")
