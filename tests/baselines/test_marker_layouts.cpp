@@ -108,6 +108,23 @@ TEST(MarkerLayouts, PrincipalAxisLandmarksPairPolesAlongTheSameAxes) {
   }
 }
 
+// A scan that ends inside the organ: no marker on the crop (the grid's border), and the pole
+// the crop cuts off is left out.
+TEST(MarkerLayouts, NoMarkersWhereTheScanCutsTheOrgan) {
+  BinaryMask cut = ellipsoid_mask();
+  cut.size[2] = 9;  // z up to -0.1 mm: the +z half of the ellipsoid is gone
+  cut.inside.resize(50 * 50 * 9);
+  const pf::FieldOfView field_of_view(cut);
+  const auto markers = pf::baselines::slice_contour_markers(cut, pf::baselines::SliceLayout{});
+  ASSERT_GT(markers.size(), 50u);
+  for (const Eigen::Vector3d& p : markers) EXPECT_TRUE(field_of_view.contains(p));
+  const auto landmarks =
+      pf::baselines::principal_axis_landmarks(ellipsoid(0.8), cut, MarkerPlacement::voxel_faces);
+  ASSERT_EQ(landmarks.size(), 5u);
+  for (const pf::MarkerPair& l : landmarks) EXPECT_LT(l.target.z(), -0.1 - 1e-9);
+  EXPECT_LT(landmarks.back().target.z(), -10.0);  // the -z pole stays
+}
+
 // Scan and markers move together: a rigidly moved grid gives the same markers, moved.
 TEST(MarkerLayouts, ARigidlyMovedScanGivesTheMovedLayout) {
   const BinaryMask mask = ellipsoid_mask();

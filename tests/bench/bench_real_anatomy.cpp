@@ -6,7 +6,7 @@
 // result is from the unmoved case's result moved, over the result's size).
 // Usage: bench_real_anatomy [--case brain,kidney-mr-moved,...] [--layout slices-centres,...]
 //                           [--method harmonic,plasticfit,...]
-// Cases: brain, kidney-ct, kidney-mr, synthetic-kidney, each also "<case>-moved". Layouts:
+// Cases: synthetic-kidney, kidney-mr, kidney-ct, brain, each also "<case>-moved". Layouts:
 // slices-faces, slices-centres, sparse-faces, sparse-centres (synthetic: known-300). Methods:
 // similarity, harmonic, biharmonic, nicp, plasticfit. Default: all.
 #include "core/numerics/openblas_kernels.h"
@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
               "vertex", "dihed", "moved", "s", "note");
   // Unmoved results by (case, layout, method), to compare the moved copies with.
   std::map<std::tuple<std::string, std::string, std::string>, pf::Mesh> results;
-  for (const std::string base : {"brain", "kidney-ct", "kidney-mr", "synthetic-kidney"}) {
+  // The quick cases first: the brain's fits take longest.
+  for (const std::string base : {"synthetic-kidney", "kidney-mr", "kidney-ct", "brain"}) {
     const bool plain = chosen(cases, base), moved = chosen(cases, base + std::string("-moved"));
     if (!plain && !moved) continue;
     const AnatomyCase original = make_case(base);
