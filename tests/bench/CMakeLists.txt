@@ -22,3 +22,6 @@ target_compile_definitions(bench_estimate PRIVATE PLASTICFIT_CLI="$<TARGET_FILE:
 add_dependencies(bench_estimate plasticfit-cli)
 add_executable(bench_meshing bench_meshing.cpp)
 target_link_libraries(bench_meshing PRIVATE pf_core pf_test_battery pf_warnings)
+add_executable(bench_real_anatomy bench_real_anatomy.cpp)
+target_link_libraries(bench_real_anatomy PRIVATE pf_anatomy_cases pf_core pf_warnings)
+target_compile_definitions(bench_real_anatomy PRIVATE PLASTICFIT_TEST_DATA="${PLASTICFIT_TEST_DATA}")
