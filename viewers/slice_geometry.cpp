@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -19,6 +20,26 @@ const char* slice_orientation_name(SliceOrientation orientation) {
       return "Sagittal";
   }
   return "";
+}
+
+int lps_axis_across(SliceOrientation orientation) {
+  switch (orientation) {
+    case SliceOrientation::Axial:
+      return 2;
+    case SliceOrientation::Coronal:
+      return 1;
+    case SliceOrientation::Sagittal:
+      return 0;
+  }
+  return 0;
+}
+
+std::string slice_title(SliceOrientation orientation, const Eigen::Vector3d& point) {
+  const int axis = lps_axis_across(orientation);
+  char text[64];
+  std::snprintf(text, sizeof text, "%s  LPS %c = %.1f mm", slice_orientation_name(orientation),
+                "xyz"[axis], point[axis]);
+  return text;
 }
 
 SliceAxes slice_axes(SliceOrientation orientation) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <string>
 
 namespace pf {
 
@@ -15,6 +16,13 @@ inline constexpr std::array<SliceOrientation, 3> all_slice_orientations{
     SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal};
 
 const char* slice_orientation_name(SliceOrientation orientation);
+
+// The LPS coordinate (0 = x, 1 = y, 2 = z) that is constant on a slice of this orientation.
+int lps_axis_across(SliceOrientation orientation);
+
+// The view's title line, e.g. "Sagittal  LPS x = 127.0 mm": the slice's LPS coordinate, so it
+// reads as the status bar's "LPS (x, y, z)" does for the same point.
+std::string slice_title(SliceOrientation orientation, const Eigen::Vector3d& point);
 
 // The screen frame of a view in LPS, with 3D Slicer's radiological conventions:
 //   axial    right = Left (+x), up = Anterior (-y)  (seen from the feet)

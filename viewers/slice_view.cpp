@@ -85,6 +85,8 @@ double SliceView::millimetresPerPixel() const {
 
 double SliceView::slicePosition() const { return impl_->axes.scroll.dot(impl_->scene->cursor()); }
 
+QString SliceView::title() const { return QString::fromStdString(impl_->title); }
+
 double SliceView::sliceStep() const {
   const Volume* volume = impl_->scene->volume();
   return volume ? slice_step(*volume, impl_->axes.scroll) : 1.0;

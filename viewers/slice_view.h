@@ -44,6 +44,8 @@ class SliceView : public QWidget {
   // The slice position in mm along the view's scroll direction (S, A or R).
   double slicePosition() const;
   double sliceStep() const;
+  // The title line in the upper-left corner (slice_title()).
+  QString title() const;
 
   // Pans (keeping the zoom) so that `lps` projects onto the centre of the view.
   void centreOn(const Eigen::Vector3d& lps);

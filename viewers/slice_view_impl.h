@@ -9,7 +9,6 @@
 #include "viewers/view_labels.h"
 #include "viewers/viewer_scene.h"
 
-#include <QString>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
@@ -19,6 +18,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace pf {
@@ -39,6 +39,7 @@ struct SliceView::Impl {
   QPoint drag_start;
   QPoint drag_last;
   WindowLevel drag_start_window_level;
+  std::string title;
 
   Impl(ViewerScene* s, SliceOrientation o)
       : scene(s), orientation(o), axes(slice_axes(o)), image(o) {}
@@ -53,11 +54,8 @@ struct SliceView::Impl {
   void updateLabels() {
     labels->setEdgeLetters(anatomical_letter(axes.up), anatomical_letter(-axes.up),
                            anatomical_letter(-axes.right), anatomical_letter(axes.right));
-    const double position = axes.scroll.dot(scene->cursor());
-    labels->setTitle(QString("%1  %2 mm")
-                         .arg(slice_orientation_name(orientation))
-                         .arg(position, 0, 'f', 1)
-                         .toStdString());
+    title = slice_title(orientation, scene->cursor());
+    labels->setTitle(title);
   }
 
   void followCursor() {

@@ -24,6 +24,7 @@
 #include <QtTest>
 
 #include <memory>
+#include <utility>
 
 using namespace pf;
 
@@ -132,6 +133,30 @@ class GuiViewerTest : public QObject {
     float intensity = 0;
     QVERIFY(window_->scene()->intensityAt(cursor, &intensity));
     QVERIFY(window_->positionText().endsWith(QString::number(intensity, 'g', 5)));
+  }
+
+  void slice_titles_show_the_status_bar_coordinates() {
+    show_and_settle(*window_);
+    window_->scene()->setVolume(std::make_shared<Volume>(test::synthetic_lsa_volume()));
+    QTest::qWait(100);
+    SliceView* axial = window_->views()->sliceView(SliceOrientation::Axial);
+    // Off every midline, so that a flipped sign shows.
+    const Eigen::Vector3d target = window_->scene()->cursor() + Eigen::Vector3d(9.0, -6.0, 0.0);
+    QTest::mouseClick(axial->renderArea(), Qt::LeftButton, Qt::NoModifier,
+                      axial->positionOfLps(target));
+    const QString status = window_->positionText();
+    const QStringList lps =
+        status.mid(status.indexOf('(') + 1, status.indexOf(')') - status.indexOf('(') - 1)
+            .split(", ");
+    QCOMPARE(lps.size(), 3);
+    QVERIFY2(std::abs(lps[0].toDouble()) > 1.0 && std::abs(lps[1].toDouble()) > 1.0,
+             qPrintable(status));
+    const std::pair<SliceOrientation, QString> expected[] = {
+        {SliceOrientation::Axial, "Axial  LPS z = " + lps[2] + " mm"},
+        {SliceOrientation::Coronal, "Coronal  LPS y = " + lps[1] + " mm"},
+        {SliceOrientation::Sagittal, "Sagittal  LPS x = " + lps[0] + " mm"}};
+    for (const auto& [orientation, title] : expected)
+      QCOMPARE(window_->views()->sliceView(orientation)->title(), title);
   }
 
   void keys_and_wheel_scroll_by_one_voxel_spacing() {

@@ -74,6 +74,16 @@ TEST(SliceAxes, ScreenEdgesCarryTheAnatomicalLetters) {
   EXPECT_EQ(anatomical_letter(Eigen::Vector3d(0.2, -0.1, -0.9)), 'I');
 }
 
+TEST(SliceTitle, ShowsTheLpsCoordinateAcrossTheSlice) {
+  const Eigen::Vector3d point(127.04, -33.26, 5.0);
+  EXPECT_EQ(slice_title(SliceOrientation::Sagittal, point), "Sagittal  LPS x = 127.0 mm");
+  EXPECT_EQ(slice_title(SliceOrientation::Coronal, point), "Coronal  LPS y = -33.3 mm");
+  EXPECT_EQ(slice_title(SliceOrientation::Axial, point), "Axial  LPS z = 5.0 mm");
+  for (SliceOrientation orientation : all_slice_orientations)
+    EXPECT_NEAR(std::abs(slice_axes(orientation).toward_viewer[lps_axis_across(orientation)]), 1.0,
+                1e-12);
+}
+
 TEST(SliceStep, IsTheVoxelSpacingAlongTheNormalWhateverTheStorageOrder) {
   const Volume volume = lsa_volume();
   EXPECT_NEAR(slice_step(volume, slice_axes(SliceOrientation::Axial).scroll), 1.5, 1e-12);
