@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace pf {
 
@@ -13,6 +14,20 @@ const std::vector<WindowLevelPreset>& ct_window_level_presets() {
       {"CT brain", {80.0, 40.0}},
   };
   return presets;
+}
+
+const std::vector<PercentileWindowPreset>& mr_window_level_presets() {
+  static const std::vector<PercentileWindowPreset> presets{
+      {"MR full range", 0.1, 99.9},
+      {"MR tight", 5.0, 95.0},
+  };
+  return presets;
+}
+
+std::string window_level_text(const WindowLevel& wl) {
+  char text[64];
+  std::snprintf(text, sizeof text, "W %.5g  L %.5g", wl.window, wl.level);
+  return text;
 }
 
 WindowLevel percentile_window_level(const Volume& volume, double low_percent, double high_percent) {

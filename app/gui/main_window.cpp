@@ -61,7 +61,14 @@ MainWindow::MainWindow(QWidget* parent)
 
   position_label_ = new QLabel;
   position_label_->setObjectName("position_label");
+  window_level_label_ = new QLabel;
+  window_level_label_->setObjectName("window_level_label");
+  statusBar()->addPermanentWidget(window_level_label_);
   statusBar()->addPermanentWidget(position_label_);
+  connect(scene_, &ViewerScene::windowLevelChanged, this, [this] {
+    window_level_label_->setText(
+        scene_->volume() ? QString::fromStdString(window_level_text(scene_->windowLevel())) : "");
+  });
   for (SliceOrientation orientation : all_slice_orientations)
     connect(views_->sliceView(orientation), &SliceView::hovered, this, &MainWindow::showHovered);
 
@@ -136,6 +143,18 @@ void MainWindow::createMenus() {
   contrast->addAction("&Auto (1st-99th percentile)", this, [this] {
     if (scene_->volume()) scene_->setWindowLevel(percentile_window_level(*scene_->volume()));
   });
+  for (const PercentileWindowPreset& preset : mr_window_level_presets()) {
+    const QString name = QString("%1 (%2-%3 %)")
+                             .arg(QString::fromStdString(preset.name))
+                             .arg(preset.low_percent)
+                             .arg(preset.high_percent);
+    contrast->addAction(name, this, [this, preset] {
+      if (scene_->volume())
+        scene_->setWindowLevel(
+            percentile_window_level(*scene_->volume(), preset.low_percent, preset.high_percent));
+    });
+  }
+  contrast->addSeparator();
   for (const WindowLevelPreset& preset : ct_window_level_presets()) {
     const QString name = QString("%1 (W%2/L%3)")
                              .arg(QString::fromStdString(preset.name))
@@ -168,6 +187,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 QString MainWindow::positionText() const { return position_label_->text(); }
+
+QString MainWindow::windowLevelText() const { return window_level_label_->text(); }
 
 void MainWindow::showHovered(const Eigen::Vector3d& lps) {
   float value = 0.0f;

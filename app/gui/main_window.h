@@ -1,6 +1,7 @@
 #pragma once
 // The PlasticFit main window: the four linked views of a scan and its template meshes, the
-// File and View menus, drag-and-drop of files, and the status bar (LPS position, intensity).
+// File and View menus, drag-and-drop of files, and the status bar (window/level, LPS position,
+// intensity).
 #include "core/types/markers.h"
 #include "io/fit_case/fit_case.h"
 
@@ -71,6 +72,8 @@ class MainWindow : public QMainWindow {
   // Everything shown in the Messages panel (reader warnings and errors), oldest first.
   QStringList messages() const { return messages_; }
   QString positionText() const;
+  // The status bar's current window/level ("W 400  L 40"; empty without a scan).
+  QString windowLevelText() const;
 
   // A message box naming the problem (window-modal, non-blocking) and a line in Messages.
   void reportError(const QString& text);
@@ -115,6 +118,7 @@ class MainWindow : public QMainWindow {
   QString scan_path_, scan_series_uid_;
   QMenu* recent_menu_ = nullptr;
   QLabel* position_label_ = nullptr;
+  QLabel* window_level_label_ = nullptr;
   QDockWidget* messages_dock_ = nullptr;
   QPlainTextEdit* messages_view_ = nullptr;
   QStringList messages_;

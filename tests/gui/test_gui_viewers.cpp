@@ -11,10 +11,13 @@
 #include "viewers/slice_view.h"
 #include "viewers/viewer_scene.h"
 #include "viewers/volume_view_3d.h"
+#include "viewers/window_level.h"
 
 #include <QApplication>
 #include <QDir>
+#include <QAction>
 #include <QFile>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSurfaceFormat>
@@ -159,6 +162,25 @@ class GuiViewerTest : public QObject {
       QCOMPARE(window_->views()->sliceView(orientation)->title(), title);
   }
 
+  void mr_presets_are_percentile_windows_and_the_status_bar_shows_window_level() {
+    show_and_settle(*window_);
+    QCOMPARE(window_->windowLevelText(), QString());
+    const auto volume = std::make_shared<Volume>(test::synthetic_lsa_volume());
+    window_->scene()->setVolume(volume);
+    QCOMPARE(window_->windowLevelText(),
+             QString::fromStdString(window_level_text(percentile_window_level(*volume))));
+    QAction* tight = nullptr;
+    for (QAction* action : window_->menuBar()->findChildren<QAction*>())
+      if (action->text() == "MR tight (5-95 %)") tight = action;
+    QVERIFY2(tight, "no MR preset in View > Window/level");
+    tight->trigger();
+    const WindowLevel expected = percentile_window_level(*volume, 5.0, 95.0);
+    QCOMPARE(window_->scene()->windowLevel().window, expected.window);
+    QCOMPARE(window_->scene()->windowLevel().level, expected.level);
+    QVERIFY(expected.window < percentile_window_level(*volume).window);
+    QCOMPARE(window_->windowLevelText(), QString::fromStdString(window_level_text(expected)));
+  }
+
   void keys_and_wheel_scroll_by_one_voxel_spacing() {
     show_and_settle(*window_);
     window_->scene()->setVolume(std::make_shared<Volume>(test::synthetic_lsa_volume()));
@@ -203,6 +225,7 @@ class GuiViewerTest : public QObject {
     QVERIFY(after.window > before.window);                          // dragged right: wider
     QVERIFY(after.level < before.level);                            // dragged up: brighter
     QVERIFY((window_->scene()->cursor() - cursor).norm() < 1e-12);  // Shift-drag is not a click
+    QCOMPARE(window_->windowLevelText(), QString::fromStdString(window_level_text(after)));
 
     const double mm = sagittal->millimetresPerPixel();
     sagittal->zoomBy(2.0);
