@@ -23,6 +23,7 @@ add_library(pf_gui_app STATIC
   session/project_session.cpp
   session/simulated_mouse.cpp
   session/test_script.cpp
+  window_layout.cpp
 )
 set_target_properties(pf_gui_app PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/project_session.h"
+#include "app/gui/window_layout.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
 #include "viewers/viewer_scene.h"
@@ -49,7 +50,6 @@ MainWindow::MainWindow(QWidget* parent)
   setObjectName("main_window");
   setCentralWidget(views_);
   setAcceptDrops(true);
-  resize(1400, 1000);
 
   messages_view_ = new QPlainTextEdit;
   messages_view_->setReadOnly(true);
@@ -99,12 +99,14 @@ MainWindow::MainWindow(QWidget* parent)
   connect(marking_->document(), &MarkerDocument::markersChanged, this, update_marked_case);
   connect(marking_->document(), &MarkerDocument::organsChanged, this, update_marked_case);
   connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, update_marked_case);
+  restore_window_layout(this);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (session_->confirmClose())
+  if (session_->confirmClose()) {
+    save_window_layout(this);
     event->accept();
-  else
+  } else
     event->ignore();
 }
 

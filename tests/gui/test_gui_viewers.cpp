@@ -4,6 +4,7 @@
 #include "app/gui/command_line.h"
 #include "app/gui/demo_files.h"
 #include "app/gui/main_window.h"
+#include "app/gui/window_layout.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/gui/gui_test_scene.h"
 #include "viewers/four_up_view.h"
@@ -15,11 +16,14 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QAction>
 #include <QFile>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
@@ -179,6 +183,30 @@ class GuiViewerTest : public QObject {
     QCOMPARE(window_->scene()->windowLevel().level, expected.level);
     QVERIFY(expected.window < percentile_window_level(*volume).window);
     QCOMPARE(window_->windowLevelText(), QString::fromStdString(window_level_text(expected)));
+  }
+
+  void first_window_fits_the_screen_and_the_layout_is_remembered() {
+    QSettings().remove("main_window");
+    // A 1000-pixel-high screen less a 40-pixel panel: the window and its title bar fit.
+    QCOMPARE(default_window_size(QSize(1920, 960)), QSize(1400, 880));
+    QCOMPARE(default_window_size(QSize(1366, 728)), QSize(1326, 648));
+    const QSize available = QGuiApplication::primaryScreen()->availableGeometry().size();
+    {
+      MainWindow first;
+      QCOMPARE(first.size(), default_window_size(available));
+      first.resize(1100, 700);
+      show_and_settle(first);
+      auto* markers = first.findChild<QDockWidget*>("markers_dock");
+      QVERIFY(markers);
+      first.addDockWidget(Qt::LeftDockWidgetArea, markers);
+      QVERIFY(first.close());
+    }
+    MainWindow second;
+    show_and_settle(second);
+    QCOMPARE(second.size(), QSize(1100, 700));
+    QCOMPARE(second.dockWidgetArea(second.findChild<QDockWidget*>("markers_dock")),
+             Qt::LeftDockWidgetArea);
+    QSettings().remove("main_window");
   }
 
   void keys_and_wheel_scroll_by_one_voxel_spacing() {
