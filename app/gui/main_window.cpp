@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/fitting/fit_panel.h"
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/marking/marking_tools.h"
@@ -94,7 +95,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, show_active_result);
   const auto update_marked_case = [this] {
     const int organ = marking_->tools()->activeOrgan();
-    fitting_->setMarkedCaseReady(organ >= 0 && !marking_->document()->markerSet(organ).empty());
+    fitting_->setMarkedCase(organ >= 0 ? marked_case_summary(marking_->document()->organName(organ),
+                                                             marking_->document()->markerSet(organ))
+                                       : QString());
   };
   connect(marking_->document(), &MarkerDocument::markersChanged, this, update_marked_case);
   connect(marking_->document(), &MarkerDocument::organsChanged, this, update_marked_case);

@@ -1,7 +1,9 @@
 // Marking then fitting in one window under Xvfb, without saving a case: ICP markers placed on
 // a small sphere template in a synthetic scan, Fit > Run, the errors in the marker list, the
 // result exported as a label map on the scan's grid; and the demo's ICP markers.
+#include "app/gui/fitting/fit_panel.h"
 #include "app/gui/fitting/fit_runner.h"
+#include "app/gui/fitting/fit_settings_form.h"
 #include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/main_window.h"
 #include "app/gui/marking/marker_list_dock.h"
@@ -17,6 +19,9 @@
 
 #include <QAction>
 #include <QDir>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
@@ -61,11 +66,27 @@ class GuiMarkedFitTest : public QObject {
     for (Eigen::Index v = 0; v < directions.vertices.rows(); ++v)
       document->placeIcpMarker(organ, 1.2 * kRadius * directions.vertices.row(v).transpose());
 
+    // Before the first run the panel names what Run fits, in words a user reads.
+    FitPanel* panel = window.fitting()->panel();
+    QCOMPARE(panel->jobText(),
+             QString("sphere.obj: 12 ICP markers, 0 landmarks, 0 attachments ready to fit"));
+    auto* marker_weight = panel->settingsForm()->findChild<QLineEdit*>("alpha");
+    QVERIFY(marker_weight);
+    QCOMPARE(marker_weight->placeholderText(), QString("auto, from the template's size"));
+    for (const QLabel* label : panel->settingsForm()->findChildren<QLabel*>()) {
+      QVERIFY2(!label->text().contains(QRegularExpression("\\b(alpha|beta|eta)\\b")),
+               qPrintable(label->text()));
+      QVERIFY2(!label->toolTip().isEmpty(), qPrintable(label->text() + " has no tooltip"));
+    }
+
     auto* run = window.findChild<QAction*>("run_fit");
     QVERIFY(run && run->isEnabled());
     run->trigger();
     FitRunner* runner = window.fitting()->runner();
     QTRY_VERIFY_WITH_TIMEOUT(runner->hasResult() && !runner->isRunning(), 120000);
+    // The loaded template resolves the weight the run derived.
+    const QString resolved = marker_weight->placeholderText();
+    QVERIFY2(resolved.startsWith("auto: ") && resolved.mid(6).toDouble() > 0, qPrintable(resolved));
 
     const FitResult& result = runner->result();
     QCOMPARE(result.after.icp.size(), std::size_t{12});
@@ -123,8 +144,7 @@ class GuiMarkedFitTest : public QObject {
     const QString project = output_dir + "/two/kidneys.plasticfit";
     {
       MainWindow window;
-      for (const char* folder :
-           {"/two/left_kidney", "/two/right_kidney", "/two/again/left_kidney"})
+      for (const char* folder : {"/two/left_kidney", "/two/right_kidney", "/two/again/left_kidney"})
         QVERIFY(window.openFitCase(output_dir + folder));
       expectOrgans(window, expected);
       const MarkerDocument* document = window.marking()->document();

@@ -13,6 +13,12 @@
 #include <algorithm>
 
 namespace pf {
+namespace {
+
+const char* const nothing_to_fit =
+    "Nothing to fit yet: place markers on a template, or File > Open fit case...";
+
+}  // namespace
 
 QString marker_error_summary(const MarkerErrors& e) {
   const auto summary = [&](const char* kind, const std::vector<double>& errors) {
@@ -27,6 +33,15 @@ QString marker_error_summary(const MarkerErrors& e) {
   return {};
 }
 
+QString marked_case_summary(const QString& organ, const MarkerSet& markers) {
+  if (markers.empty()) return {};
+  return QString("%1: %2 ICP markers, %3 landmarks, %4 attachments ready to fit")
+      .arg(organ)
+      .arg(markers.icp.size())
+      .arg(markers.landmarks.size())
+      .arg(markers.attachments.size());
+}
+
 QString fit_state(const FitResult& result) {
   const QString state = result.cancelled ? "Cancelled" : result.diverged ? "Diverged" : "Finished";
   return result.cancelled || result.stop_reason.empty()
@@ -36,7 +51,7 @@ QString fit_state(const FitResult& result) {
 
 FitPanel::FitPanel(QWidget* parent)
     : QWidget(parent),
-      job_(new QLabel("No fit case open (File > Open fit case...)", this)),
+      job_(new QLabel(nothing_to_fit, this)),
       run_(new QPushButton("Run fit", this)),
       cancel_(new QPushButton("Cancel", this)),
       progress_(new QProgressBar(this)),
@@ -92,10 +107,12 @@ FitPanel::FitPanel(QWidget* parent)
 
 QString FitPanel::statusText() const { return status_->text(); }
 
+QString FitPanel::jobText() const { return job_->text(); }
+
 QString FitPanel::resultsText() const { return results_->text(); }
 
 void FitPanel::setJobName(const QString& name) {
-  job_->setText(name.isEmpty() ? "No fit case open (File > Open fit case...)" : name);
+  job_->setText(name.isEmpty() ? nothing_to_fit : name);
   run_->setEnabled(!name.isEmpty() && !cancel_->isEnabled());
 }
 

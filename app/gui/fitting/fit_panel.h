@@ -3,6 +3,7 @@
 // errors), the organ's result with a run waiting next to it (use it or keep the result) and the
 // settings of the next run.
 #include "core/fit/plastic_fit.h"
+#include "core/types/markers.h"
 
 #include <QString>
 #include <QWidget>
@@ -27,9 +28,11 @@ class FitPanel : public QWidget {
   QPushButton* usePendingButton() const { return use_pending_; }
   QPushButton* keepAcceptedButton() const { return keep_accepted_; }
   QString statusText() const;
+  // What Run fits, or how to get something to fit.
+  QString jobText() const;
   QString resultsText() const;
 
-  // What is loaded ("" disables Run).
+  // What Run fits ("": nothing, which disables Run).
   void setJobName(const QString& name);
   void setRunning(bool running);
   // A template loading in the background (`what` says which; empty: done): a busy bar.
@@ -63,6 +66,9 @@ class FitPanel : public QWidget {
 // "ICP mean 0.12 max 0.5 mm" for the kind of marker that decides the fit (ICP, else landmarks,
 // else attachments); empty without markers.
 QString marker_error_summary(const MarkerErrors& errors);
+
+// "brain: 300 ICP markers, 2 landmarks, 0 attachments ready to fit"; empty without markers.
+QString marked_case_summary(const QString& organ, const MarkerSet& markers);
 
 // "Finished (max ICP error reached)", "Cancelled", "Diverged (...)": how the fit ended.
 QString fit_state(const FitResult& result);

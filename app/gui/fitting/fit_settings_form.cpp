@@ -7,6 +7,8 @@
 #include <QLineEdit>
 #include <QSpinBox>
 
+#include <initializer_list>
+
 namespace pf {
 namespace {
 
@@ -25,7 +27,9 @@ QString shown_text(double value) { return value > 0 ? QString::number(value, 'g'
 
 void show_derived(QLineEdit* edit, double value, double derived) {
   edit->setText(shown_text(value));
-  edit->setPlaceholderText(QString("auto: %1").arg(derived, 0, 'g', 4));
+  // 0: the template is not loaded yet, so there is nothing to derive from.
+  edit->setPlaceholderText(derived > 0 ? QString("auto: %1").arg(derived, 0, 'g', 4)
+                                       : QString("auto, from the template's size"));
 }
 
 // An unedited field gives back the case's value to the last digit, so the app runs exactly
@@ -45,10 +49,16 @@ double spin_value(const QDoubleSpinBox* spin, double base) {
 
 FitSettingsForm::FitSettingsForm(QWidget* parent)
     : QWidget(parent),
-      alpha_(derived_field(this, "alpha", "Weight of landmarks and ICP markers (alpha)")),
-      beta_(derived_field(this, "beta", "Weight of the attachments in the objective (beta)")),
+      alpha_(derived_field(this, "alpha",
+                           "How strongly landmarks and ICP markers pull the template "
+                           "(alpha in the paper's Eq. 3; \"alpha\" in a case file)")),
+      beta_(derived_field(
+          this, "beta",
+          "How strongly the attachments hold in the objective (beta in the paper's Eq. 3; \"beta\" "
+          "in a case file)")),
       attachment_stiffness_(derived_field(this, "attachment_stiffness",
-                                          "Spring constant of the attachments (c_att)")),
+                                          "Spring constant of the attachments in the equilibrium "
+                                          "(\"attachment_stiffness\" in a case file)")),
       icp_stop_(derived_field(this, "icp_max_error_stop",
                               "Stop when every ICP marker is this close (mm)")),
       max_iterations_(new QSpinBox(this)),
@@ -61,7 +71,8 @@ FitSettingsForm::FitSettingsForm(QWidget* parent)
   eta_stop_->setDecimals(4);
   eta_stop_->setRange(0.0, 1.0);
   eta_stop_->setSingleStep(0.005);
-  eta_stop_->setToolTip("Stop when the accepted line-search step is below this");
+  eta_stop_->setToolTip(
+      "Stop when the accepted line-search step is below this (\"eta_stop\" in a case file)");
   keep_landmarks_->setObjectName("keep_landmarks_in_icp_stage");
   landmark_weight_->setObjectName("landmark_weight_in_icp_stage");
   landmark_weight_->setDecimals(3);
@@ -72,14 +83,20 @@ FitSettingsForm::FitSettingsForm(QWidget* parent)
 
   auto* form = new QFormLayout(this);
   form->setContentsMargins(0, 0, 0, 0);
-  form->addRow("Markers weight (alpha)", alpha_);
-  form->addRow("Attachment weight (beta)", beta_);
+  form->addRow("Marker weight", alpha_);
+  form->addRow("Attachment weight", beta_);
   form->addRow("Attachment stiffness", attachment_stiffness_);
   form->addRow("ICP stop (mm)", icp_stop_);
   form->addRow("Iterations per stage", max_iterations_);
-  form->addRow("Step stop (eta)", eta_stop_);
+  form->addRow("Smallest step", eta_stop_);
   form->addRow(keep_landmarks_);
   form->addRow("Landmark weight in ICP", landmark_weight_);
+  max_iterations_->setToolTip("At most this many iterations in each stage of the fit");
+  // The label explains what it names, as the field does.
+  for (QWidget* field :
+       std::initializer_list<QWidget*>{alpha_, beta_, attachment_stiffness_, icp_stop_,
+                                       max_iterations_, eta_stop_, landmark_weight_})
+    form->labelForField(field)->setToolTip(field->toolTip());
   setSettings(FitSettings{}, ResolvedFitWeights{});
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The fit settings a user may want to change, each with the engine's default: weights and the
-// ICP stop left empty are derived from the template's size (shown as "auto: value").
+// ICP stop left empty are derived from the template's size (shown as "auto: value" once the
+// template is loaded). Plain names; the paper's symbols are in the tooltips.
 #include "core/fit/fit_defaults.h"
 #include "core/fit/plastic_fit.h"
 

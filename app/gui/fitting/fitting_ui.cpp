@@ -189,7 +189,7 @@ void FittingUi::connectRunner() {
 void FittingUi::updateActions() {
   const bool running = runner_->isRunning();
   const bool can_run =
-      (job_ || (case_source_ && marked_case_ready_)) && !running && !loader_->isLoading();
+      (job_ || (case_source_ && !marked_case_.isEmpty())) && !running && !loader_->isLoading();
   run_action_->setEnabled(can_run);
   cancel_action_->setEnabled(running);
   const bool result = accepted_ && !running;
@@ -292,8 +292,9 @@ void FittingUi::setCaseSource(CaseSource source) {
   updateActions();
 }
 
-void FittingUi::setMarkedCaseReady(bool ready) {
-  marked_case_ready_ = ready;
+void FittingUi::setMarkedCase(const QString& summary) {
+  marked_case_ = summary;
+  if (!job_) panel_->setJobName(summary);
   updateActions();
 }
 
@@ -393,7 +394,7 @@ void FittingUi::clear() {
   pending_.reset();
   fitted_case_.reset();
   fitted_high_resolution_.reset();
-  panel_->setJobName({});
+  panel_->setJobName(marked_case_);
   panel_->showLoading({});
   showResults();
   updateActions();

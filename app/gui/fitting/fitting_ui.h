@@ -52,8 +52,9 @@ class FittingUi : public QObject {
   // job's template keeps the job's tet mesh, settings and resume strains.
   using CaseSource = std::function<std::optional<FitCase>()>;
   void setCaseSource(CaseSource source);
-  // Whether the source has markers to fit now: Run is enabled for them without a job.
-  void setMarkedCaseReady(bool ready);
+  // What the source has to fit now ("brain: 300 ICP markers ..."; empty: nothing): Run is
+  // enabled for it without a job, and the panel names it until a job is loaded.
+  void setMarkedCase(const QString& summary);
   // Fits the case source's markers, or the job; a template not loaded yet is loaded first (in
   // the background) and the fit starts once it is there. False when nothing will run.
   bool runFit();
@@ -127,7 +128,7 @@ class FittingUi : public QObject {
   QAction* label_map_action_ = nullptr;
   QAction* high_resolution_action_ = nullptr;
   CaseSource case_source_;
-  bool marked_case_ready_ = false;
+  QString marked_case_;
   std::unique_ptr<FitJob> job_;
   std::shared_ptr<const FitCase> fitted_case_;  // the case of the runner's last fit
   std::shared_ptr<const EmbeddedSurface> fitted_high_resolution_;  // that case's; null: none
