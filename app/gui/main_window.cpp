@@ -41,7 +41,7 @@ const char* const mouse_and_keys_help =
     "A: attachment: paint the insertion region on a bone in the 3D view<br>"
     "A click that moves less than a few pixels places at the press point; a longer drag pans "
     "(slices) or rotates (3D) and places nothing. Drag a marker to move it (tool of its kind "
-    "active). Ctrl+Z / Ctrl+Shift+Z: undo / redo.";
+    "active). Del: delete the selected markers. Ctrl+Z / Ctrl+Shift+Z: undo / redo.";
 
 }  // namespace
 

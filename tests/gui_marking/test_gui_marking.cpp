@@ -420,6 +420,36 @@ class GuiMarkingTest : public QObject {
     shot("jumped_to");
   }
 
+  void del_deletes_the_selected_marker_from_a_view_and_from_the_list() {
+    const int organ = tools()->activeOrgan();
+    tools()->setTool(MarkingTool::Icp);
+    SliceView* axial = slice(SliceOrientation::Axial);
+    QWidget* area = axial->renderArea();
+    const QPoint centre(area->width() / 2, area->height() / 2);
+    for (const QPoint& offset : {QPoint(-40, 0), QPoint(0, 30), QPoint(45, -20)})
+      left_click(area, centre + offset);
+    const auto& icp = document()->markers(organ, MarkerKind::icp);
+    QCOMPARE(icp.size(), std::size_t(3));
+    const MarkerId picked = icp[1].id;
+    left_click(area, axial->positionOfLps(icp[1].position));
+    QCOMPARE(document()->selection(), std::vector<MarkerId>{picked});
+    // Shortcuts go to the active window, as the user's is.
+    QApplication::setActiveWindow(window_.get());
+    QCOMPARE(QApplication::activeWindow(), window_.get());
+    area->setFocus();
+    QTest::keyClick(area, Qt::Key_Delete);
+    QCOMPARE(icp.size(), std::size_t(2));
+    QCOMPARE(document()->marker(picked), nullptr);
+
+    QTableView* table = window_->marking()->dock()->table(MarkerKind::icp);
+    clickRow(table, 0);
+    const MarkerId listed = icp[0].id;
+    table->setFocus();
+    QTest::keyClick(table, Qt::Key_Delete);
+    QCOMPARE(icp.size(), std::size_t(1));
+    QCOMPARE(document()->marker(listed), nullptr);
+  }
+
   void fit_errors_are_sortable_and_the_worst_is_highlighted() {
     const int organ = tools()->activeOrgan();
     tools()->setTool(MarkingTool::Icp);

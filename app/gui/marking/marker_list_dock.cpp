@@ -9,7 +9,6 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QPushButton>
-#include <QShortcut>
 #include <QSortFilterProxyModel>
 #include <QTabWidget>
 #include <QTableView>
@@ -63,8 +62,6 @@ MarkerListDock::MarkerListDock(MarkerDocument* document, MarkingTools* tools, QW
       if (index.column() != MarkerTableModel::Label && index.column() != MarkerTableModel::Locked)
         emit jumpRequested(models_[k]->idAt(proxies_[k]->mapToSource(index).row()));
     });
-    auto* remove = new QShortcut(QKeySequence::Delete, table, nullptr, nullptr, Qt::WidgetShortcut);
-    connect(remove, &QShortcut::activated, this, &MarkerListDock::deleteSelected);
   }
   layout->addWidget(tabs_, 1);
 

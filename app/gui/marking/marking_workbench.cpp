@@ -102,7 +102,10 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
   edit->addAction(window->findChild<QAction*>("undo"));
   edit->addAction(window->findChild<QAction*>("redo"));
   edit->addSeparator();
-  edit->addAction("&Delete selected markers", dock_, &MarkerListDock::deleteSelected);
+  // Window-wide, so that Del works with a view focused as with the list; text fields keep
+  // their own Del (they take the key before shortcuts).
+  edit->addAction("&Delete selected markers", dock_, &MarkerListDock::deleteSelected,
+                  QKeySequence::Delete);
   edit->addAction("&Jump to selected marker", dock_, &MarkerListDock::jumpToSelected,
                   QKeySequence("J"));
   bar->insertMenu(before, edit);
