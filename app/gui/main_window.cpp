@@ -78,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent)
       this, scene_, views_,
       [this](const QString& path, const QString& name) { return openMesh(path, name); });
   connect(marking_, &MarkingWorkbench::error, this, &MainWindow::reportError);
+  connect(marking_, &MarkingWorkbench::warnings, this, &MainWindow::reportWarnings);
   connect(marking_, &MarkingWorkbench::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });
   session_ = new ProjectSession(this, marking_);

@@ -626,6 +626,39 @@ class GuiMarkingTest : public QObject {
     QCOMPARE(document()->pendingLandmark(tools()->activeOrgan()), MarkerId(0));
   }
 
+  void fcsv_outside_the_scan_is_imported_with_a_warning() {
+    const auto write_fcsv = [](const QString& path, const std::vector<Eigen::Vector3d>& points) {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(
+          "# Markups fiducial file version = 4.11\n# CoordinateSystem = LPS\n"
+          "# columns = id,x,y,z,ow,ox,oy,oz,vis,sel,lock,label,desc,associatedNodeID\n");
+      for (std::size_t k = 0; k < points.size(); ++k)
+        file.write(QString("F_%1,%2,%3,%4,0,0,0,1,1,1,0,F-%1,,\n")
+                       .arg(k)
+                       .arg(points[k].x())
+                       .arg(points[k].y())
+                       .arg(points[k].z())
+                       .toUtf8());
+    };
+    const Eigen::Vector3d inside = scene()->cursor();
+    const QString away = fresh_dir("fcsv") + "/another_scan.fcsv";
+    write_fcsv(away, {inside + Eigen::Vector3d(5000, 0, 0), inside + Eigen::Vector3d(0, 0, -4000)});
+    const int organ = tools()->activeOrgan();
+    QVERIFY(window_->marking()->importMarkers(away));
+    QCOMPARE(document()->markers(organ, MarkerKind::icp).size(), std::size_t(2));
+    QVERIFY2(!window_->messages().isEmpty() &&
+                 window_->messages().last().startsWith(away + ": all 2 markers lie outside"),
+             qPrintable(window_->messages().join("\n")));
+
+    const int messages = window_->messages().size();
+    const QString here = fresh_dir("fcsv") + "/this_scan.fcsv";
+    write_fcsv(here, {inside});
+    QVERIFY(window_->marking()->importMarkers(here));
+    QCOMPARE(document()->markers(organ, MarkerKind::icp).size(), std::size_t(3));
+    QCOMPARE(window_->messages().size(), messages);
+  }
+
   void broken_marker_file_shows_a_message_naming_it() {
     const QString path = fresh_dir("broken") + "/icp.csv";
     QFile file(path);

@@ -26,7 +26,9 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <exception>
+#include <vector>
 
 namespace pf {
 namespace {
@@ -194,6 +196,36 @@ QString MarkingWorkbench::organTemplateFile(int organ) const {
   return organ < 0 ? QString() : mesh_files_.value(document_->organName(organ));
 }
 
+namespace {
+
+// The box the scan's voxels fill, in continuous voxel indices.
+bool lies_in_scan(const Volume& scan, const Eigen::Vector3d& lps) {
+  const Eigen::Vector3d ijk = scan.voxel_of_lps(lps);
+  for (int axis = 0; axis < 3; ++axis)
+    if (ijk[axis] < -0.5 || ijk[axis] > scan.size[axis] - 0.5) return false;
+  return true;
+}
+
+// A file whose points miss the scan is most often another scan's or in RAS: say so, since the
+// markers are imported all the same (the user may mean it).
+QStringList scan_coverage_warnings(const MarkerSet& markers, const Volume* scan) {
+  if (!scan) return {};
+  std::vector<Eigen::Vector3d> points;
+  for (const MarkerPoint& marker : markers.icp) points.push_back(marker.position);
+  for (const MarkerPair& pair : markers.landmarks) points.push_back(pair.target);
+  for (const MarkerPair& pair : markers.attachments) points.push_back(pair.target);
+  const auto outside = std::count_if(points.begin(), points.end(),
+                                     [scan](const auto& p) { return !lies_in_scan(*scan, p); });
+  if (outside == 0) return {};
+  if (outside == static_cast<std::ptrdiff_t>(points.size()))
+    return {QString("all %1 markers lie outside the scan: is the file for another scan, or in RAS "
+                    "rather than LPS coordinates?")
+                .arg(outside)};
+  return {QString("%1 of %2 markers lie outside the scan").arg(outside).arg(points.size())};
+}
+
+}  // namespace
+
 bool MarkingWorkbench::importMarkers(const QString& path) {
   const int organ = tools_->activeOrgan();
   if (organ < 0) {
@@ -201,11 +233,12 @@ bool MarkingWorkbench::importMarkers(const QString& path) {
     return false;
   }
   try {
-    std::vector<std::string> warnings;
-    const MarkerSet markers = read_marker_file(path.toStdString(), warnings);
-    for (const std::string& warning : warnings)
-      emit message(path + ": " + QString::fromStdString(warning));
+    std::vector<std::string> reader_warnings;
+    const MarkerSet markers = read_marker_file(path.toStdString(), reader_warnings);
+    QStringList warnings = scan_coverage_warnings(markers, scene_->volume());
+    for (const std::string& warning : reader_warnings) warnings << QString::fromStdString(warning);
     document_->importMarkers(organ, markers, QFileInfo(path).fileName());
+    if (!warnings.isEmpty()) emit this->warnings(path, warnings);
   } catch (const std::exception& e) {
     emit error(QString("Could not read the markers.\n%1").arg(error_text(e)));
     return false;

@@ -74,6 +74,8 @@ class MarkingWorkbench : public QObject {
  signals:
   void error(const QString& text);
   void message(const QString& text);
+  // What is odd about a file read (it was read): for the Messages panel.
+  void warnings(const QString& path, const QStringList& warnings);
   void bonesChanged();
 
  private:
