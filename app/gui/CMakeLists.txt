@@ -1,4 +1,9 @@
 # The Qt application `plasticfit`. Everything but main() is a library the GUI tests link.
+# The file dialogs every part of the app opens (the fit exports too).
+add_library(pf_gui_dialogs STATIC file_dialogs.cpp)
+target_include_directories(pf_gui_dialogs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pf_gui_dialogs PUBLIC Qt5::Widgets PRIVATE pf_warnings)
+
 add_subdirectory(fitting)
 add_subdirectory(separation)
 add_library(pf_gui_app STATIC
@@ -33,7 +38,7 @@ target_compile_definitions(pf_gui_app PRIVATE
   PLASTICFIT_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   PLASTICFIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(pf_gui_app
-  PUBLIC pf_viewers pf_gui_fitting pf_gui_separation pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
+  PUBLIC pf_gui_dialogs pf_viewers pf_gui_fitting pf_gui_separation pf_io_volume pf_io_mesh pf_io_markers pf_io_case pf_io_project pf_io_common Qt5::Widgets
   PRIVATE ${VTK_LIBRARIES} pf_warnings)
 
 add_executable(plasticfit main.cpp)

@@ -1,5 +1,6 @@
 // MainWindow: opening scans and meshes (menus, command line, drag-and-drop, recent files).
 #include "app/gui/demo_files.h"
+#include "app/gui/file_dialogs.h"
 #include "app/gui/dicom_series_dialog.h"
 #include "app/gui/file_kinds.h"
 #include "app/gui/fitting/fit_runner.h"
@@ -17,7 +18,6 @@
 #include <QApplication>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QMimeData>
 #include <QStatusBar>
@@ -166,12 +166,12 @@ bool MainWindow::openDemo() {
 }
 
 void MainWindow::chooseVolume() {
-  const QString path = QFileDialog::getOpenFileName(this, "Open scan", {}, volume_file_filter());
+  const QString path = choose_open_file(this, "Open scan", volume_file_filter());
   if (!path.isEmpty()) openScan(path);
 }
 
 void MainWindow::chooseDicomFolder() {
-  const QString folder = QFileDialog::getExistingDirectory(this, "Open DICOM folder");
+  const QString folder = choose_folder(this, "Open DICOM folder");
   if (folder.isEmpty()) return;
   std::vector<DicomSeriesInfo> series;
   try {
@@ -191,8 +191,7 @@ void MainWindow::chooseDicomFolder() {
 }
 
 void MainWindow::chooseMeshes() {
-  const QStringList paths =
-      QFileDialog::getOpenFileNames(this, "Open template meshes", {}, mesh_file_filter());
+  const QStringList paths = choose_open_files(this, "Open template meshes", mesh_file_filter());
   for (const QString& path : paths) openMesh(path);
 }
 

@@ -1,6 +1,7 @@
 // MainWindow: marking and fitting together. A fit case opens into both the marker document and
 // the fit job; Fit > Run fits the active organ's markers as they are now, the fit's per-marker
 // errors come back to the marker list, and the organ's result is saved with the project.
+#include "app/gui/file_dialogs.h"
 #include "app/gui/fitting/fit_outcome.h"
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
@@ -9,7 +10,6 @@
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/session/project_session.h"
 
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QStatusBar>
 
@@ -44,9 +44,9 @@ bool MainWindow::openFitCase(const QString& path) {
 }
 
 void MainWindow::chooseFitCase() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, "Open fit case: its JSON file, or any file in its folder", {},
-      "Fit cases (*.json *.obj *.stl *.ply *.vtu *.csv);;All files (*)");
+  const QString path =
+      choose_open_file(this, "Open fit case: its JSON file, or any file in its folder",
+                       "Fit cases (*.json *.obj *.stl *.ply *.vtu *.csv);;All files (*)");
   if (path.isEmpty()) return;
   // A case folder holds plasticfit.json (settings) and .mrk.json markers: those open the folder.
   const QFileInfo file(path);

@@ -19,17 +19,22 @@
 #include <QDockWidget>
 #include <QAction>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScreen>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <vtkPolyData.h>
 #include <QtTest>
 
+#include <functional>
 #include <memory>
 #include <utility>
 
@@ -207,6 +212,56 @@ class GuiViewerTest : public QObject {
     QCOMPARE(second.dockWidgetArea(second.findChild<QDockWidget*>("markers_dock")),
              Qt::LeftDockWidgetArea);
     QSettings().remove("main_window");
+  }
+
+  void file_dialogs_start_in_the_folder_last_chosen() {
+    QSettings().remove("dialogs");
+    const QString folder = output_dir + "/dialogs";
+    QDir().mkpath(folder);
+    const QString mesh = folder + "/sphere.obj";
+    write_mesh(mesh.toStdString(), test::sphere_mesh(Eigen::Vector3d::Zero(), 10.0));
+    // Runs `answer` on the next file dialog the app opens (they run modally).
+    const auto on_next_dialog = [](std::function<void(QFileDialog*)> answer) {
+      auto* poll = new QTimer;
+      QObject::connect(poll, &QTimer::timeout, poll, [poll, answer] {
+        if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+          poll->stop();
+          poll->deleteLater();
+          answer(dialog);
+        }
+      });
+      poll->start(50);
+    };
+    const auto menu_action = [this](const QString& text) {
+      for (QAction* action : window_->menuBar()->findChildren<QAction*>())
+        if (action->text() == text) return action;
+      return static_cast<QAction*>(nullptr);
+    };
+    QAction* open_mesh = menu_action("Open &mesh...");
+    QAction* open_scan = menu_action("Open &scan...");
+    QVERIFY(open_mesh && open_scan);
+
+    QString first_start;
+    on_next_dialog([&](QFileDialog* dialog) {
+      first_start = dialog->directory().absolutePath();
+      // Typed as a user would: selectFile() waits for the folder to be listed.
+      auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
+      if (!name) return dialog->reject();  // then no mesh opens and the test fails below
+      name->setText(mesh);
+      static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, which is protected
+    });
+    open_mesh->trigger();
+    QCOMPARE(window_->scene()->meshCount(), 1);
+    QCOMPARE(first_start, QDir::homePath());
+
+    QString second_start;
+    on_next_dialog([&](QFileDialog* dialog) {
+      second_start = dialog->directory().absolutePath();
+      dialog->reject();
+    });
+    open_scan->trigger();
+    QCOMPARE(second_start, QFileInfo(folder).absoluteFilePath());
+    QSettings().remove("dialogs");
   }
 
   void keys_and_wheel_scroll_by_one_voxel_spacing() {

@@ -20,4 +20,4 @@ set_target_properties(pf_gui_fitting PROPERTIES AUTOMOC ON)
 target_include_directories(pf_gui_fitting PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pf_gui_fitting
   PUBLIC pf_viewers pf_io_case pf_io_project pf_core Qt5::Widgets
-  PRIVATE pf_fit_job pf_io_mesh pf_io_volume nlohmann_json::nlohmann_json pf_warnings)
+  PRIVATE pf_gui_dialogs pf_fit_job pf_io_mesh pf_io_volume nlohmann_json::nlohmann_json pf_warnings)

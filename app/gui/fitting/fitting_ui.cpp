@@ -1,5 +1,6 @@
 #include "app/gui/fitting/fitting_ui.h"
 
+#include "app/gui/file_dialogs.h"
 #include "app/gui/fitting/fit_export.h"
 #include "app/gui/fitting/fit_panel.h"
 #include "app/gui/fitting/fit_plots.h"
@@ -13,7 +14,6 @@
 
 #include <QAction>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QGroupBox>
 #include <QMainWindow>
@@ -485,7 +485,7 @@ bool FittingUi::exportReport(const QString& path) {
 
 void FittingUi::chooseExport(const QString& title, const QString& filter,
                              bool (FittingUi::*save)(const QString&)) {
-  const QString path = QFileDialog::getSaveFileName(window_, title, {}, filter);
+  const QString path = choose_save_file(window_, title, {}, filter);
   if (!path.isEmpty()) (this->*save)(path);
 }
 

@@ -1,5 +1,6 @@
 #include "app/gui/marking/marking_workbench.h"
 
+#include "app/gui/file_dialogs.h"
 #include "app/gui/file_kinds.h"
 #include "app/gui/marking/marker_display.h"
 #include "app/gui/marking/marker_files.h"
@@ -16,7 +17,6 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
@@ -118,25 +118,23 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     markers->addAction(tools_->action(tool));
   markers->addSeparator();
   markers->addAction("&Open markers (.mrk.json, .fcsv, .csv)...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        window_, "Open markers", {}, "Markers (*.mrk.json *.fcsv *.csv);;All files (*)");
+    const QString path = choose_open_file(window_, "Open markers",
+                                          "Markers (*.mrk.json *.fcsv *.csv);;All files (*)");
     if (!path.isEmpty()) importMarkers(path);
   });
   markers->addAction("&Save markers as .mrk.json...", this, [this] {
-    QString path =
-        QFileDialog::getSaveFileName(window_, "Save markers", {}, "Slicer markups (*.mrk.json)");
+    QString path = choose_save_file(window_, "Save markers", {}, "Slicer markups (*.mrk.json)");
     if (path.isEmpty()) return;
     if (!path.endsWith(".mrk.json")) path += ".mrk.json";
     saveMarkups(path);
   });
   markers->addAction("&Export fit case (CSVs + template)...", this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(window_, "Export fit case to");
+    const QString folder = choose_folder(window_, "Export fit case to");
     if (!folder.isEmpty()) exportCase(folder);
   });
   markers->addSeparator();
   markers->addAction("Open &bone mesh...", this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Open bone mesh", {}, mesh_file_filter());
+    const QString path = choose_open_file(window_, "Open bone mesh", mesh_file_filter());
     if (!path.isEmpty()) openBoneMesh(path);
   });
   markers->addAction("Load &patient bone (same vertex order)...", this, [this] {
@@ -149,8 +147,7 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     const QString bone = QInputDialog::getItem(window_, "Patient bone",
                                                "Targets for the bone:", bones, 0, false, &ok);
     if (!ok) return;
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Patient bone mesh", {}, mesh_file_filter());
+    const QString path = choose_open_file(window_, "Patient bone mesh", mesh_file_filter());
     if (!path.isEmpty()) loadPatientBone(bone, path);
   });
   bar->insertMenu(before, markers);

@@ -1,5 +1,6 @@
 #include "app/gui/session/project_session.h"
 
+#include "app/gui/file_dialogs.h"
 #include "app/gui/main_window.h"
 #include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
@@ -14,7 +15,6 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
@@ -128,8 +128,8 @@ void ProjectSession::addActions(QMenu* file, QAction* before) {
   auto* open = new QAction("Open &project...", file);
   open->setShortcut(QKeySequence("Ctrl+Shift+O"));
   connect(open, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(window_, "Open project", {},
-                                                      "PlasticFit projects (*.plasticfit)");
+    const QString path =
+        choose_open_file(window_, "Open project", "PlasticFit projects (*.plasticfit)");
     if (!path.isEmpty()) openProject(path);
   });
   auto* save_action = new QAction("&Save project", file);
@@ -376,8 +376,8 @@ bool ProjectSession::save() {
 }
 
 bool ProjectSession::saveAs() {
-  QString path = QFileDialog::getSaveFileName(window_, "Save project", projectPath(),
-                                              "PlasticFit projects (*.plasticfit)");
+  QString path = choose_save_file(window_, "Save project", projectPath(),
+                                  "PlasticFit projects (*.plasticfit)");
   if (path.isEmpty()) return false;
   if (!path.endsWith(kProjectExtension)) path += kProjectExtension;
   return saveProject(path);
