@@ -1,11 +1,13 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/fitting/fit_panel.h"
 #include "app/gui/fitting/fit_runner.h"
 #include "app/gui/fitting/fitting_ui.h"
 #include "app/gui/marking/marking_tools.h"
 #include "app/gui/marking/marking_workbench.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/session/project_session.h"
+#include "app/gui/window_layout.h"
 #include "viewers/four_up_view.h"
 #include "viewers/slice_view.h"
 #include "viewers/viewer_scene.h"
@@ -39,7 +41,7 @@ const char* const mouse_and_keys_help =
     "A: attachment: paint the insertion region on a bone in the 3D view<br>"
     "A click that moves less than a few pixels places at the press point; a longer drag pans "
     "(slices) or rotates (3D) and places nothing. Drag a marker to move it (tool of its kind "
-    "active). Ctrl+Z / Ctrl+Shift+Z: undo / redo.";
+    "active). Del: delete the selected markers. Ctrl+Z / Ctrl+Shift+Z: undo / redo.";
 
 }  // namespace
 
@@ -49,7 +51,6 @@ MainWindow::MainWindow(QWidget* parent)
   setObjectName("main_window");
   setCentralWidget(views_);
   setAcceptDrops(true);
-  resize(1400, 1000);
 
   messages_view_ = new QPlainTextEdit;
   messages_view_->setReadOnly(true);
@@ -61,7 +62,14 @@ MainWindow::MainWindow(QWidget* parent)
 
   position_label_ = new QLabel;
   position_label_->setObjectName("position_label");
+  window_level_label_ = new QLabel;
+  window_level_label_->setObjectName("window_level_label");
+  statusBar()->addPermanentWidget(window_level_label_);
   statusBar()->addPermanentWidget(position_label_);
+  connect(scene_, &ViewerScene::windowLevelChanged, this, [this] {
+    window_level_label_->setText(
+        scene_->volume() ? QString::fromStdString(window_level_text(scene_->windowLevel())) : "");
+  });
   for (SliceOrientation orientation : all_slice_orientations)
     connect(views_->sliceView(orientation), &SliceView::hovered, this, &MainWindow::showHovered);
 
@@ -70,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent)
       this, scene_, views_,
       [this](const QString& path, const QString& name) { return openMesh(path, name); });
   connect(marking_, &MarkingWorkbench::error, this, &MainWindow::reportError);
+  connect(marking_, &MarkingWorkbench::warnings, this, &MainWindow::reportWarnings);
   connect(marking_, &MarkingWorkbench::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });
   session_ = new ProjectSession(this, marking_);
@@ -87,17 +96,21 @@ MainWindow::MainWindow(QWidget* parent)
   connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, show_active_result);
   const auto update_marked_case = [this] {
     const int organ = marking_->tools()->activeOrgan();
-    fitting_->setMarkedCaseReady(organ >= 0 && !marking_->document()->markerSet(organ).empty());
+    fitting_->setMarkedCase(organ >= 0 ? marked_case_summary(marking_->document()->organName(organ),
+                                                             marking_->document()->markerSet(organ))
+                                       : QString());
   };
   connect(marking_->document(), &MarkerDocument::markersChanged, this, update_marked_case);
   connect(marking_->document(), &MarkerDocument::organsChanged, this, update_marked_case);
   connect(marking_->tools(), &MarkingTools::activeOrganChanged, this, update_marked_case);
+  restore_window_layout(this);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (session_->confirmClose())
+  if (session_->confirmClose()) {
+    save_window_layout(this);
     event->accept();
-  else
+  } else
     event->ignore();
 }
 
@@ -136,6 +149,18 @@ void MainWindow::createMenus() {
   contrast->addAction("&Auto (1st-99th percentile)", this, [this] {
     if (scene_->volume()) scene_->setWindowLevel(percentile_window_level(*scene_->volume()));
   });
+  for (const PercentileWindowPreset& preset : mr_window_level_presets()) {
+    const QString name = QString("%1 (%2-%3 %)")
+                             .arg(QString::fromStdString(preset.name))
+                             .arg(preset.low_percent)
+                             .arg(preset.high_percent);
+    contrast->addAction(name, this, [this, preset] {
+      if (scene_->volume())
+        scene_->setWindowLevel(
+            percentile_window_level(*scene_->volume(), preset.low_percent, preset.high_percent));
+    });
+  }
+  contrast->addSeparator();
   for (const WindowLevelPreset& preset : ct_window_level_presets()) {
     const QString name = QString("%1 (W%2/L%3)")
                              .arg(QString::fromStdString(preset.name))
@@ -168,6 +193,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 QString MainWindow::positionText() const { return position_label_->text(); }
+
+QString MainWindow::windowLevelText() const { return window_level_label_->text(); }
 
 void MainWindow::showHovered(const Eigen::Vector3d& lps) {
   float value = 0.0f;

@@ -4,6 +4,7 @@
 #include "app/gui/command_line.h"
 #include "app/gui/demo_files.h"
 #include "app/gui/main_window.h"
+#include "app/gui/window_layout.h"
 #include "io/mesh/mesh_io.h"
 #include "tests/gui/gui_test_scene.h"
 #include "viewers/four_up_view.h"
@@ -11,19 +12,31 @@
 #include "viewers/slice_view.h"
 #include "viewers/viewer_scene.h"
 #include "viewers/volume_view_3d.h"
+#include "viewers/window_level.h"
 
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
+#include <QAction>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
+#include <QSettings>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <vtkPolyData.h>
 #include <QtTest>
 
+#include <functional>
 #include <memory>
+#include <utility>
 
 using namespace pf;
 
@@ -134,6 +147,123 @@ class GuiViewerTest : public QObject {
     QVERIFY(window_->positionText().endsWith(QString::number(intensity, 'g', 5)));
   }
 
+  void slice_titles_show_the_status_bar_coordinates() {
+    show_and_settle(*window_);
+    window_->scene()->setVolume(std::make_shared<Volume>(test::synthetic_lsa_volume()));
+    QTest::qWait(100);
+    SliceView* axial = window_->views()->sliceView(SliceOrientation::Axial);
+    // Off every midline, so that a flipped sign shows.
+    const Eigen::Vector3d target = window_->scene()->cursor() + Eigen::Vector3d(9.0, -6.0, 0.0);
+    QTest::mouseClick(axial->renderArea(), Qt::LeftButton, Qt::NoModifier,
+                      axial->positionOfLps(target));
+    const QString status = window_->positionText();
+    const QStringList lps =
+        status.mid(status.indexOf('(') + 1, status.indexOf(')') - status.indexOf('(') - 1)
+            .split(", ");
+    QCOMPARE(lps.size(), 3);
+    QVERIFY2(std::abs(lps[0].toDouble()) > 1.0 && std::abs(lps[1].toDouble()) > 1.0,
+             qPrintable(status));
+    const std::pair<SliceOrientation, QString> expected[] = {
+        {SliceOrientation::Axial, "Axial  LPS z = " + lps[2] + " mm"},
+        {SliceOrientation::Coronal, "Coronal  LPS y = " + lps[1] + " mm"},
+        {SliceOrientation::Sagittal, "Sagittal  LPS x = " + lps[0] + " mm"}};
+    for (const auto& [orientation, title] : expected)
+      QCOMPARE(window_->views()->sliceView(orientation)->title(), title);
+  }
+
+  void mr_presets_are_percentile_windows_and_the_status_bar_shows_window_level() {
+    show_and_settle(*window_);
+    QCOMPARE(window_->windowLevelText(), QString());
+    const auto volume = std::make_shared<Volume>(test::synthetic_lsa_volume());
+    window_->scene()->setVolume(volume);
+    QCOMPARE(window_->windowLevelText(),
+             QString::fromStdString(window_level_text(percentile_window_level(*volume))));
+    QAction* tight = nullptr;
+    for (QAction* action : window_->menuBar()->findChildren<QAction*>())
+      if (action->text() == "MR tight (5-95 %)") tight = action;
+    QVERIFY2(tight, "no MR preset in View > Window/level");
+    tight->trigger();
+    const WindowLevel expected = percentile_window_level(*volume, 5.0, 95.0);
+    QCOMPARE(window_->scene()->windowLevel().window, expected.window);
+    QCOMPARE(window_->scene()->windowLevel().level, expected.level);
+    QVERIFY(expected.window < percentile_window_level(*volume).window);
+    QCOMPARE(window_->windowLevelText(), QString::fromStdString(window_level_text(expected)));
+  }
+
+  void first_window_fits_the_screen_and_the_layout_is_remembered() {
+    QSettings().remove("main_window");
+    // A 1000-pixel-high screen less a 40-pixel panel: the window and its title bar fit.
+    QCOMPARE(default_window_size(QSize(1920, 960)), QSize(1400, 880));
+    QCOMPARE(default_window_size(QSize(1366, 728)), QSize(1326, 648));
+    const QSize available = QGuiApplication::primaryScreen()->availableGeometry().size();
+    {
+      MainWindow first;
+      QCOMPARE(first.size(), default_window_size(available));
+      first.resize(1100, 700);
+      show_and_settle(first);
+      auto* markers = first.findChild<QDockWidget*>("markers_dock");
+      QVERIFY(markers);
+      first.addDockWidget(Qt::LeftDockWidgetArea, markers);
+      QVERIFY(first.close());
+    }
+    MainWindow second;
+    show_and_settle(second);
+    QCOMPARE(second.size(), QSize(1100, 700));
+    QCOMPARE(second.dockWidgetArea(second.findChild<QDockWidget*>("markers_dock")),
+             Qt::LeftDockWidgetArea);
+    QSettings().remove("main_window");
+  }
+
+  void file_dialogs_start_in_the_folder_last_chosen() {
+    QSettings().remove("dialogs");
+    const QString folder = output_dir + "/dialogs";
+    QDir().mkpath(folder);
+    const QString mesh = folder + "/sphere.obj";
+    write_mesh(mesh.toStdString(), test::sphere_mesh(Eigen::Vector3d::Zero(), 10.0));
+    // Runs `answer` on the next file dialog the app opens (they run modally).
+    const auto on_next_dialog = [](std::function<void(QFileDialog*)> answer) {
+      auto* poll = new QTimer;
+      QObject::connect(poll, &QTimer::timeout, poll, [poll, answer] {
+        if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+          poll->stop();
+          poll->deleteLater();
+          answer(dialog);
+        }
+      });
+      poll->start(50);
+    };
+    const auto menu_action = [this](const QString& text) {
+      for (QAction* action : window_->menuBar()->findChildren<QAction*>())
+        if (action->text() == text) return action;
+      return static_cast<QAction*>(nullptr);
+    };
+    QAction* open_mesh = menu_action("Open &mesh...");
+    QAction* open_scan = menu_action("Open &scan...");
+    QVERIFY(open_mesh && open_scan);
+
+    QString first_start;
+    on_next_dialog([&](QFileDialog* dialog) {
+      first_start = dialog->directory().absolutePath();
+      // Typed as a user would: selectFile() waits for the folder to be listed.
+      auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
+      if (!name) return dialog->reject();  // then no mesh opens and the test fails below
+      name->setText(mesh);
+      static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, which is protected
+    });
+    open_mesh->trigger();
+    QCOMPARE(window_->scene()->meshCount(), 1);
+    QCOMPARE(first_start, QDir::homePath());
+
+    QString second_start;
+    on_next_dialog([&](QFileDialog* dialog) {
+      second_start = dialog->directory().absolutePath();
+      dialog->reject();
+    });
+    open_scan->trigger();
+    QCOMPARE(second_start, QFileInfo(folder).absoluteFilePath());
+    QSettings().remove("dialogs");
+  }
+
   void keys_and_wheel_scroll_by_one_voxel_spacing() {
     show_and_settle(*window_);
     window_->scene()->setVolume(std::make_shared<Volume>(test::synthetic_lsa_volume()));
@@ -178,6 +308,7 @@ class GuiViewerTest : public QObject {
     QVERIFY(after.window > before.window);                          // dragged right: wider
     QVERIFY(after.level < before.level);                            // dragged up: brighter
     QVERIFY((window_->scene()->cursor() - cursor).norm() < 1e-12);  // Shift-drag is not a click
+    QCOMPARE(window_->windowLevelText(), QString::fromStdString(window_level_text(after)));
 
     const double mm = sagittal->millimetresPerPixel();
     sagittal->zoomBy(2.0);

@@ -420,6 +420,36 @@ class GuiMarkingTest : public QObject {
     shot("jumped_to");
   }
 
+  void del_deletes_the_selected_marker_from_a_view_and_from_the_list() {
+    const int organ = tools()->activeOrgan();
+    tools()->setTool(MarkingTool::Icp);
+    SliceView* axial = slice(SliceOrientation::Axial);
+    QWidget* area = axial->renderArea();
+    const QPoint centre(area->width() / 2, area->height() / 2);
+    for (const QPoint& offset : {QPoint(-40, 0), QPoint(0, 30), QPoint(45, -20)})
+      left_click(area, centre + offset);
+    const auto& icp = document()->markers(organ, MarkerKind::icp);
+    QCOMPARE(icp.size(), std::size_t(3));
+    const MarkerId picked = icp[1].id;
+    left_click(area, axial->positionOfLps(icp[1].position));
+    QCOMPARE(document()->selection(), std::vector<MarkerId>{picked});
+    // Shortcuts go to the active window, as the user's is.
+    QApplication::setActiveWindow(window_.get());
+    QCOMPARE(QApplication::activeWindow(), window_.get());
+    area->setFocus();
+    QTest::keyClick(area, Qt::Key_Delete);
+    QCOMPARE(icp.size(), std::size_t(2));
+    QCOMPARE(document()->marker(picked), nullptr);
+
+    QTableView* table = window_->marking()->dock()->table(MarkerKind::icp);
+    clickRow(table, 0);
+    const MarkerId listed = icp[0].id;
+    table->setFocus();
+    QTest::keyClick(table, Qt::Key_Delete);
+    QCOMPARE(icp.size(), std::size_t(1));
+    QCOMPARE(document()->marker(listed), nullptr);
+  }
+
   void fit_errors_are_sortable_and_the_worst_is_highlighted() {
     const int organ = tools()->activeOrgan();
     tools()->setTool(MarkingTool::Icp);
@@ -594,6 +624,39 @@ class GuiMarkingTest : public QObject {
     const MarkerSet markers = document()->markerSet(tools()->activeOrgan());
     QCOMPARE(markers.landmarks.size(), std::size_t(1));
     QCOMPARE(document()->pendingLandmark(tools()->activeOrgan()), MarkerId(0));
+  }
+
+  void fcsv_outside_the_scan_is_imported_with_a_warning() {
+    const auto write_fcsv = [](const QString& path, const std::vector<Eigen::Vector3d>& points) {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(
+          "# Markups fiducial file version = 4.11\n# CoordinateSystem = LPS\n"
+          "# columns = id,x,y,z,ow,ox,oy,oz,vis,sel,lock,label,desc,associatedNodeID\n");
+      for (std::size_t k = 0; k < points.size(); ++k)
+        file.write(QString("F_%1,%2,%3,%4,0,0,0,1,1,1,0,F-%1,,\n")
+                       .arg(k)
+                       .arg(points[k].x())
+                       .arg(points[k].y())
+                       .arg(points[k].z())
+                       .toUtf8());
+    };
+    const Eigen::Vector3d inside = scene()->cursor();
+    const QString away = fresh_dir("fcsv") + "/another_scan.fcsv";
+    write_fcsv(away, {inside + Eigen::Vector3d(5000, 0, 0), inside + Eigen::Vector3d(0, 0, -4000)});
+    const int organ = tools()->activeOrgan();
+    QVERIFY(window_->marking()->importMarkers(away));
+    QCOMPARE(document()->markers(organ, MarkerKind::icp).size(), std::size_t(2));
+    QVERIFY2(!window_->messages().isEmpty() &&
+                 window_->messages().last().startsWith(away + ": all 2 markers lie outside"),
+             qPrintable(window_->messages().join("\n")));
+
+    const int messages = window_->messages().size();
+    const QString here = fresh_dir("fcsv") + "/this_scan.fcsv";
+    write_fcsv(here, {inside});
+    QVERIFY(window_->marking()->importMarkers(here));
+    QCOMPARE(document()->markers(organ, MarkerKind::icp).size(), std::size_t(3));
+    QCOMPARE(window_->messages().size(), messages);
   }
 
   void broken_marker_file_shows_a_message_naming_it() {

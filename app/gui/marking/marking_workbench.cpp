@@ -1,5 +1,6 @@
 #include "app/gui/marking/marking_workbench.h"
 
+#include "app/gui/file_dialogs.h"
 #include "app/gui/file_kinds.h"
 #include "app/gui/marking/marker_display.h"
 #include "app/gui/marking/marker_files.h"
@@ -16,7 +17,6 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
@@ -26,7 +26,9 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <exception>
+#include <vector>
 
 namespace pf {
 namespace {
@@ -102,7 +104,10 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
   edit->addAction(window->findChild<QAction*>("undo"));
   edit->addAction(window->findChild<QAction*>("redo"));
   edit->addSeparator();
-  edit->addAction("&Delete selected markers", dock_, &MarkerListDock::deleteSelected);
+  // Window-wide, so that Del works with a view focused as with the list; text fields keep
+  // their own Del (they take the key before shortcuts).
+  edit->addAction("&Delete selected markers", dock_, &MarkerListDock::deleteSelected,
+                  QKeySequence::Delete);
   edit->addAction("&Jump to selected marker", dock_, &MarkerListDock::jumpToSelected,
                   QKeySequence("J"));
   bar->insertMenu(before, edit);
@@ -113,25 +118,23 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     markers->addAction(tools_->action(tool));
   markers->addSeparator();
   markers->addAction("&Open markers (.mrk.json, .fcsv, .csv)...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        window_, "Open markers", {}, "Markers (*.mrk.json *.fcsv *.csv);;All files (*)");
+    const QString path = choose_open_file(window_, "Open markers",
+                                          "Markers (*.mrk.json *.fcsv *.csv);;All files (*)");
     if (!path.isEmpty()) importMarkers(path);
   });
   markers->addAction("&Save markers as .mrk.json...", this, [this] {
-    QString path =
-        QFileDialog::getSaveFileName(window_, "Save markers", {}, "Slicer markups (*.mrk.json)");
+    QString path = choose_save_file(window_, "Save markers", {}, "Slicer markups (*.mrk.json)");
     if (path.isEmpty()) return;
     if (!path.endsWith(".mrk.json")) path += ".mrk.json";
     saveMarkups(path);
   });
   markers->addAction("&Export fit case (CSVs + template)...", this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(window_, "Export fit case to");
+    const QString folder = choose_folder(window_, "Export fit case to");
     if (!folder.isEmpty()) exportCase(folder);
   });
   markers->addSeparator();
   markers->addAction("Open &bone mesh...", this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Open bone mesh", {}, mesh_file_filter());
+    const QString path = choose_open_file(window_, "Open bone mesh", mesh_file_filter());
     if (!path.isEmpty()) openBoneMesh(path);
   });
   markers->addAction("Load &patient bone (same vertex order)...", this, [this] {
@@ -144,8 +147,7 @@ void MarkingWorkbench::createMenus(QMainWindow* window) {
     const QString bone = QInputDialog::getItem(window_, "Patient bone",
                                                "Targets for the bone:", bones, 0, false, &ok);
     if (!ok) return;
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Patient bone mesh", {}, mesh_file_filter());
+    const QString path = choose_open_file(window_, "Patient bone mesh", mesh_file_filter());
     if (!path.isEmpty()) loadPatientBone(bone, path);
   });
   bar->insertMenu(before, markers);
@@ -191,6 +193,36 @@ QString MarkingWorkbench::organTemplateFile(int organ) const {
   return organ < 0 ? QString() : mesh_files_.value(document_->organName(organ));
 }
 
+namespace {
+
+// The box the scan's voxels fill, in continuous voxel indices.
+bool lies_in_scan(const Volume& scan, const Eigen::Vector3d& lps) {
+  const Eigen::Vector3d ijk = scan.voxel_of_lps(lps);
+  for (int axis = 0; axis < 3; ++axis)
+    if (ijk[axis] < -0.5 || ijk[axis] > scan.size[axis] - 0.5) return false;
+  return true;
+}
+
+// A file whose points miss the scan is most often another scan's or in RAS: say so, since the
+// markers are imported all the same (the user may mean it).
+QStringList scan_coverage_warnings(const MarkerSet& markers, const Volume* scan) {
+  if (!scan) return {};
+  std::vector<Eigen::Vector3d> points;
+  for (const MarkerPoint& marker : markers.icp) points.push_back(marker.position);
+  for (const MarkerPair& pair : markers.landmarks) points.push_back(pair.target);
+  for (const MarkerPair& pair : markers.attachments) points.push_back(pair.target);
+  const auto outside = std::count_if(points.begin(), points.end(),
+                                     [scan](const auto& p) { return !lies_in_scan(*scan, p); });
+  if (outside == 0) return {};
+  if (outside == static_cast<std::ptrdiff_t>(points.size()))
+    return {QString("all %1 markers lie outside the scan: is the file for another scan, or in RAS "
+                    "rather than LPS coordinates?")
+                .arg(outside)};
+  return {QString("%1 of %2 markers lie outside the scan").arg(outside).arg(points.size())};
+}
+
+}  // namespace
+
 bool MarkingWorkbench::importMarkers(const QString& path) {
   const int organ = tools_->activeOrgan();
   if (organ < 0) {
@@ -198,11 +230,12 @@ bool MarkingWorkbench::importMarkers(const QString& path) {
     return false;
   }
   try {
-    std::vector<std::string> warnings;
-    const MarkerSet markers = read_marker_file(path.toStdString(), warnings);
-    for (const std::string& warning : warnings)
-      emit message(path + ": " + QString::fromStdString(warning));
+    std::vector<std::string> reader_warnings;
+    const MarkerSet markers = read_marker_file(path.toStdString(), reader_warnings);
+    QStringList warnings = scan_coverage_warnings(markers, scene_->volume());
+    for (const std::string& warning : reader_warnings) warnings << QString::fromStdString(warning);
     document_->importMarkers(organ, markers, QFileInfo(path).fileName());
+    if (!warnings.isEmpty()) emit this->warnings(path, warnings);
   } catch (const std::exception& e) {
     emit error(QString("Could not read the markers.\n%1").arg(error_text(e)));
     return false;
