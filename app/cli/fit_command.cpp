@@ -76,7 +76,6 @@ class IterationLog {
     nlohmann::ordered_json line = {{"stage", it.stage},
                                    {"iteration", it.iteration},
                                    {"objective", it.objective},
-                                   {"relinearized_objective", it.relinearized_objective},
                                    {"eta", it.eta},
                                    {"line_search_evaluations", it.line_search_evaluations},
                                    {"clamped_tets", it.clamped_tets},

@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -47,6 +46,13 @@ struct Stage {
   bool icp = false;
   bool last = false;  // the stage whose result the fit returns
 };
+
+// What one Gauss–Newton iteration of a stage led to.
+enum class Outcome { step_taken, stage_done, fit_finished, cancelled, diverged };
+
+// The fit's line search: each evaluation is an equilibrium solve, and the step only needs to be
+// good, not optimal (a finer eta rarely lowers the objective by more than the next iteration).
+const BrentOptions kFitLineSearch{0.02, 0.05, 8};
 
 // Markers closer than this fraction of the template size outside its tets are still embedded
 // (clicks on a surface land on either side of it).
@@ -275,7 +281,8 @@ class TemplateFit {
     closest_seconds_ += t.seconds();
   }
 
-  std::vector<MarkerTerm> terms_of(const Stage& stage) {
+  // The attachment and landmark terms of a stage: their material points never change.
+  std::vector<MarkerTerm> fixed_terms(const Stage& stage) const {
     std::vector<MarkerTerm> terms =
         marker_terms(attachment_points_, input_.attachments, weights_.beta);
     if (stage.landmark_weight > 0) {
@@ -283,18 +290,21 @@ class TemplateFit {
           marker_terms(landmark_points_, input_.landmarks, stage.landmark_weight);
       terms.insert(terms.end(), l.begin(), l.end());
     }
-    if (stage.icp) {
-      update_closest_points(x_);
-      const std::vector<MarkerTerm> z =
-          icp_terms(closest_, input_.tet_mesh, x_, input_.icp_targets, weights_.alpha);
-      terms.insert(terms.end(), z.begin(), z.end());
-    }
     return terms;
   }
 
-  double objective(const std::vector<MarkerTerm>& terms, const Eigen::VectorXd& x,
-                   const Eigen::VectorXd& s) const {
-    return 0.5 * (laplacian_ * s).squaredNorm() + marker_energy(terms, model_.tets(), x);
+  // The stage's objective at (x, s) (paper Eq. 3): the ICP markers count with their distance to
+  // the surface of x itself, closest points re-found. The line search judges this, not the
+  // linearization's frozen closest points: judged by those, an accepted step could raise the
+  // real objective, and on markers clustered on slices the ICP stage oscillated (issue 14).
+  double stage_objective(const Stage& stage, const Eigen::VectorXd& x, const Eigen::VectorXd& s) {
+    double e = 0.5 * (laplacian_ * s).squaredNorm() + marker_energy(fixed_terms_, model_.tets(), x);
+    if (stage.icp) {
+      update_closest_points(x);
+      for (const Eigen::Vector3d& z : input_.icp_targets)
+        e += 0.5 * weights_.alpha * std::pow(closest_.closest(z).distance, 2);
+    }
+    return e;
   }
 
   MarkerErrors errors_at(const Eigen::VectorXd& x) {
@@ -310,22 +320,34 @@ class TemplateFit {
     return e;
   }
 
-  // One Gauss–Newton iteration; returns false when the stage is over.
-  bool iterate(const Stage& stage, int iteration, bool& go_on) {
-    const Stopwatch start;
-    const std::vector<MarkerTerm> terms = terms_of(stage);
-    const Tetrahedra& tets = model_.tets();
-    const double current = objective(terms, x_, s_);
-    objective_ = current;
-    if (iteration == 1) best_ = {current, x_, s_, 0};
-    if (!linearization_->linearize(x_, s_)) {
-      result_.diverged = true;
-      result_.stop_reason = "the stiffness matrix at the equilibrium is not positive definite";
-      go_on = false;
-      return false;
+  // The Gauss–Newton model at the current iterate (§3.4): the marker terms with the ICP
+  // markers' closest points frozen, the stage's objective, and K factorized at x_.
+  struct Model {
+    std::vector<MarkerTerm> terms;
+    double objective = 0.0;
+  };
+
+  std::optional<Model> linearize(const Stage& stage) {
+    Model model{fixed_terms_, stage_objective(stage, x_, s_)};
+    if (stage.icp) {
+      const std::vector<MarkerTerm> z =
+          icp_terms(closest_, input_.tet_mesh, x_, input_.icp_targets, weights_.alpha);
+      model.terms.insert(model.terms.end(), z.begin(), z.end());
     }
-    const SparseMatrixd rows = scaled_marker_rows(terms, tets, model_.vertex_count());
-    const Eigen::VectorXd residuals = scaled_marker_residuals(terms, tets, x_);
+    if (!linearization_->linearize(x_, s_)) return std::nullopt;
+    return model;
+  }
+
+  // A step in s, capped and clamped, and the shape change the linearization predicts for it.
+  struct Step {
+    Eigen::VectorXd ds, dx;
+    int clamped_tets = 0;
+  };
+
+  Step gauss_newton_step(const Stage& stage, const Model& model) {
+    const Tetrahedra& tets = model_.tets();
+    const SparseMatrixd rows = scaled_marker_rows(model.terms, tets, model_.vertex_count());
+    const Eigen::VectorXd residuals = scaled_marker_residuals(model.terms, tets, x_);
     // Un-attached, J = P J_pinned (see core/fit/rigid_gauge.h):
     // Z = R J_pinned − (R N)(G N)⁻¹ G J_pinned.
     std::optional<GaugeProjection> gauge;
@@ -334,148 +356,153 @@ class TemplateFit {
       gauge.emplace(gauge_->constraint_jacobian(x_, frame_), gauge_->nullspace(x_));
       gauge_seconds_ += t.seconds();
     }
-    Eigen::VectorXd ds;
+    Step step;
     if (stage.uniform) {
       Eigen::MatrixXd zu = linearization_->uniform_marker_jacobian(rows);
       if (gauge)
         gauge->correct_rows(
             rows, linearization_->uniform_marker_jacobian(gauge->constraint_jacobian()), zu);
-      ds = uniform_gauss_newton_direction(zu, residuals, model_.tet_count());
+      step.ds = uniform_gauss_newton_direction(zu, residuals, model_.tet_count());
     } else {
       Eigen::MatrixXd z = linearization_->marker_jacobian(rows);
       if (gauge)
         gauge->correct_rows(rows, linearization_->marker_jacobian(gauge->constraint_jacobian()), z);
       const Stopwatch t;
-      ds = gauss_newton_direction(woodbury_, std::move(z), s_, residuals).ds;
+      step.ds = gauss_newton_direction(woodbury_, std::move(z), s_, residuals).ds;
       woodbury_seconds_ += t.seconds();
     }
     // A safeguard like a trust region: far from the markers (a poor start, a resume from an
     // early iterate) the linear model asks for changes of Fp by several units in a few tets,
     // which the clamp then distorts and the line search cuts to a few percent. The capped step
     // is still a descent direction.
-    const double largest = ds.size() ? ds.cwiseAbs().maxCoeff() : 0.0;
-    if (largest > kMaxStrainStep) ds *= kMaxStrainStep / largest;
-    Eigen::VectorXd s_full = s_ + ds;
-    const int clamped = clamp_plastic_strain_eigenvalues(s_full, settings_.fp_eigenvalue_floor);
-    result_.clamp_events += clamped;
-    ds = s_full - s_;
-    Eigen::VectorXd dx = linearization_->shape_change(ds);
-    if (gauge) dx = gauge->apply(dx);
+    const double largest = step.ds.size() ? step.ds.cwiseAbs().maxCoeff() : 0.0;
+    if (largest > kMaxStrainStep) step.ds *= kMaxStrainStep / largest;
+    Eigen::VectorXd s_full = s_ + step.ds;
+    step.clamped_tets = clamp_plastic_strain_eigenvalues(s_full, settings_.fp_eigenvalue_floor);
+    result_.clamp_events += step.clamped_tets;
+    step.ds = s_full - s_;
+    step.dx = linearization_->shape_change(step.ds);
+    if (gauge) step.dx = gauge->apply(step.dx);
+    return step;
+  }
 
+  // Where the line search ended: the equilibrium at the accepted eta when it lowered the
+  // stage's objective.
+  struct Search {
+    LineSearchResult line;
+    Eigen::VectorXd x;
+  };
+
+  Search search_along(const Stage& stage, const Step& step, double current) {
     std::map<double, Eigen::VectorXd> equilibria;
     const LineFunction along = [&](double eta) -> std::optional<double> {
       if (cancelled()) return std::nullopt;
       const Stopwatch t;
-      const Eigen::VectorXd s = s_ + eta * ds;
-      Eigen::VectorXd x0 = x_ + eta * dx;
+      const Eigen::VectorXd s = s_ + eta * step.ds;
+      Eigen::VectorXd x0 = x_ + eta * step.dx;
       if (model_.has_inverted_tet(x0)) x0 = x_;
       EquilibriumResult eq = equilibrium(s, x0);
       line_search_seconds_ += t.seconds();
+      result_.line_search_factorizations.push_back(eq.iterations - eq.chord_iterations);
       if (!eq.converged) return std::nullopt;
-      const double value = objective(terms, eq.x, s);
+      const double value = stage_objective(stage, eq.x, s);
       equilibria[eta] = std::move(eq.x);
       return value;
     };
-    const LineSearchResult search = line_search_step(along, current);
+    Search search{line_search_step(along, current, first_step_, kFitLineSearch), {}};
+    if (search.line.decreased) search.x = std::move(equilibria.at(search.line.minimum.eta));
+    return search;
+  }
+
+  Outcome finish(std::string reason, Outcome outcome) {
+    result_.stop_reason = std::move(reason);
+    if (outcome == Outcome::cancelled) result_.cancelled = true;
+    if (outcome == Outcome::diverged) result_.diverged = true;
+    return outcome;
+  }
+
+  // Whether the stage (or the whole fit) is over after an accepted step from `before`.
+  Outcome judge(const Stage& stage, const FitIteration& log, double before) {
+    if (stage.icp && log.errors.max(log.errors.icp) <= weights_.icp_max_error_stop)
+      return finish("max ICP error reached", Outcome::fit_finished);
+    if (log.eta < settings_.eta_stop) return finish("step below eta_stop", Outcome::stage_done);
+    // Markers on a voxel staircase: the fit circles at the data's accuracy.
+    const bool small = before - objective_ < settings_.stall_relative_decrease * before;
+    stalled_ = small ? stalled_ + 1 : 0;
+    if (stalled_ >= settings_.stall_iterations)
+      return finish("the objective stalls", Outcome::stage_done);
+    // The stages before the last only guide the fit: they end at a looser tolerance.
+    const double tolerance = settings_.stage_relative_decrease_stop * stage_start_objective_ *
+                             (stage.last ? 1.0 : kGuideStageLooseness);
+    if (before - objective_ < tolerance || objective_ < tolerance)
+      return finish("objective no longer decreases", Outcome::stage_done);
+    return Outcome::step_taken;
+  }
+
+  // One Gauss–Newton iteration: linearize, step, search along it, accept, judge.
+  Outcome iterate(const Stage& stage, int iteration) {
+    const Stopwatch start;
+    const std::optional<Model> model = linearize(stage);
+    if (!model)
+      return finish("the stiffness matrix at the equilibrium is not positive definite",
+                    Outcome::diverged);
+    objective_ = model->objective;
+    if (iteration == 1) stage_start_objective_ = model->objective;
+    const Step step = gauss_newton_step(stage, *model);
+    Search search = search_along(stage, step, model->objective);
+    if (cancelled()) return finish("cancelled", Outcome::cancelled);
+    const LineMinimum& minimum = search.line.minimum;
+    if (!search.line.decreased) {
+      if (!std::isfinite(minimum.value))
+        return finish("no equilibrium along the Gauss-Newton step", Outcome::diverged);
+      return finish("no decrease along the step", Outcome::stage_done);
+    }
+    s_ += minimum.eta * step.ds;
+    x_ = std::move(search.x);
+    objective_ = minimum.value;
+    // A step the search had to shorten says how far the model holds: start the next search
+    // there (twice as far) rather than at the full step, whose equilibrium costs the most.
+    first_step_ = std::min(1.0, 2.0 * minimum.eta);
+    if (gauge_) rigid_step(stage);
 
     FitIteration log;
     log.stage = stage.name;
     log.iteration = iteration;
-    log.eta = search.minimum.eta;
-    log.line_search_evaluations = search.minimum.evaluations;
-    log.clamped_tets = clamped;
-    if (cancelled()) {
-      result_.cancelled = true;
-      result_.stop_reason = "cancelled";
-      go_on = false;
-      return false;
-    }
-    if (!search.decreased) {
-      if (!std::isfinite(search.minimum.value)) {
-        result_.diverged = true;
-        result_.stop_reason = "no equilibrium along the Gauss-Newton step";
-        go_on = false;
-      }
-      result_.stop_reason = go_on ? "no decrease along the step" : result_.stop_reason;
-      return false;
-    }
-    s_ += search.minimum.eta * ds;
-    x_ = equilibria.at(search.minimum.eta);
-    objective_ = search.minimum.value;
-    if (gauge_) rigid_step(stage);
+    log.eta = minimum.eta;
+    log.line_search_evaluations = minimum.evaluations;
+    log.clamped_tets = step.clamped_tets;
     log.objective = objective_;
     log.errors = errors_at(x_);
-    log.relinearized_objective = objective(terms_of(stage), x_, s_);
     log.seconds = start.seconds();
     result_.log.push_back(log);
     if (progress_) progress_(FitProgress{result_.log.back(), x_});
-    if (cancelled()) {
-      result_.cancelled = true;
-      result_.stop_reason = "cancelled";
-      go_on = false;
-      return false;
-    }
-    if (stage.icp && log.errors.max(log.errors.icp) <= weights_.icp_max_error_stop) {
-      result_.stop_reason = "max ICP error reached";
-      go_on = false;
-      return false;
-    }
-    if (search.minimum.eta < settings_.eta_stop) {
-      result_.stop_reason = "step below eta_stop";
-      return false;
-    }
-    if (iteration == 1) stage_start_objective_ = current;
-    if (stalls(log.relinearized_objective)) {
-      result_.stop_reason = "the objective stalls";
-      return false;
-    }
-    // The stages before the last only guide the fit: they end at a looser tolerance.
-    const double tolerance = settings_.stage_relative_decrease_stop * stage_start_objective_ *
-                             (stage.last ? 1.0 : kGuideStageLooseness);
-    if (current - objective_ < tolerance || objective_ < tolerance) {
-      result_.stop_reason = "objective no longer decreases";
-      return false;
-    }
-    return true;
+    if (cancelled()) return finish("cancelled", Outcome::cancelled);
+    return judge(stage, log, model->objective);
   }
 
-  // Counts an iterate that does not lower the stage's best (relinearized) objective by
-  // stall_relative_decrease of it, and keeps the best one; true once stall_iterations such
-  // iterates came in a row.
-  bool stalls(double relinearized) {
-    if (relinearized < (1.0 - settings_.stall_relative_decrease) * best_.objective) {
-      best_ = {relinearized, x_, s_, 0};
-      return false;
-    }
-    if (relinearized < best_.objective) best_ = {relinearized, x_, s_, best_.stalled};
-    return ++best_.stalled >= settings_.stall_iterations;
-  }
-
-  void restore_best() {
-    x_ = best_.x;
-    s_ = best_.s;
-    objective_ = best_.objective;
-    if (gauge_) frame_ = gauge_->frame_of(x_);
-  }
-
-  // Returns false when the whole fit must stop (cancel, divergence, ICP target met).
+  // Runs a stage to its end; false when the whole fit must stop (cancel, divergence, ICP target
+  // met). Every accepted step lowers the stage's objective, so a stage ends on its best iterate.
   bool run_stage(const Stage& stage) {
-    bool go_on = true;
     result_.stop_reason.clear();
+    fixed_terms_ = fixed_terms(stage);
+    first_step_ = 1.0;
+    stalled_ = 0;
     for (int i = 1; i <= settings_.max_iterations_per_stage; ++i) {
       if (cancelled()) {
-        result_.cancelled = true;
-        result_.stop_reason = "cancelled";
+        finish("cancelled", Outcome::cancelled);
         return false;
       }
-      if (!iterate(stage, i, go_on)) {
-        // A converged stage ends on its best iterate; a cancelled, diverged or finished
-        // (ICP target met) fit keeps its last one.
-        if (go_on) restore_best();
-        return go_on;
+      switch (iterate(stage, i)) {
+        case Outcome::step_taken:
+          continue;
+        case Outcome::stage_done:
+          return true;
+        case Outcome::fit_finished:
+        case Outcome::cancelled:
+        case Outcome::diverged:
+          return false;
       }
     }
-    restore_best();
     result_.stop_reason = "iteration cap reached";
     return true;
   }
@@ -499,13 +526,11 @@ class TemplateFit {
   RigidFrame frame_;
   Eigen::VectorXd start_x_;
   Eigen::VectorXd x_, s_;
-  double objective_ = 0.0;
+  std::vector<MarkerTerm> fixed_terms_;  // of the running stage
+  double objective_ = 0.0;               // the running stage's, at x_
   double stage_start_objective_ = 0.0;
-  struct Best {
-    double objective = std::numeric_limits<double>::infinity();  // relinearized
-    Eigen::VectorXd x, s;
-    int stalled = 0;  // iterates in a row that did not lower it enough
-  } best_;
+  double first_step_ = 1.0;  // where the next line search starts
+  int stalled_ = 0;          // accepted steps in a row that lowered the objective too little
   double woodbury_seconds_ = 0.0, line_search_seconds_ = 0.0, closest_seconds_ = 0.0,
          gauge_seconds_ = 0.0;
   FitResult result_;

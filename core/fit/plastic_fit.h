@@ -46,10 +46,7 @@ struct MarkerErrors {
 struct FitIteration {
   std::string stage;
   int iteration = 0;
-  double objective = 0;  // after the line search, with this iteration's ICP closest points
-  // At the new iterate with its own closest points (what the next iteration starts from): ICP
-  // markers' new closest points can raise it above `objective`. The stall test uses this one.
-  double relinearized_objective = 0;
+  double objective = 0;  // the stage's, after the step, ICP closest points re-found
   double eta = 0;
   int line_search_evaluations = 0;
   int clamped_tets = 0;
@@ -72,6 +69,8 @@ struct FitResult {
   // Where the time went: "factorization" (K), "Z solves", "Woodbury", "line-search equilibria",
   // "closest points", "gauge" (un-attached: constraints, projection, rigid steps), "other".
   std::vector<std::pair<std::string, double>> phase_seconds;
+  // Of each line-search equilibrium (chord steps count as none).
+  std::vector<int> line_search_factorizations;
   FitSettings settings;  // those the fit ran with, the derived weights and ICP stop resolved
   double objective = 0;  // of the returned iterate, in its stage's terms
   int clamp_events = 0;
@@ -83,13 +82,14 @@ struct FitResult {
 // Attached stages: a uniform s fitted to the attachments and landmarks, then attachments only,
 // + landmarks, then attachments + ICP markers (+ landmarks at landmark_weight_in_icp_stage when
 // kept). Un-attached stages: a uniform s fitted to the landmarks and ICP markers, then the
-// landmarks, then the ICP markers (+ landmarks as above). With input.initial_s (a resume) the
-// fit starts there and runs only the last two stages (landmarks, then ICP).
-// Throws std::invalid_argument for unusable input (no tets, markers outside the template, one
-// or two attachments or attachments on one line; without attachments: fewer than 4 markers or
-// markers on one plane, landmarks whose best fit is a mirror image). A stage that converges,
-// stalls or reaches its iteration cap ends on its best iterate (by the relinearized objective);
-// on cancel or divergence the fit returns its last accepted iterate, never a failed one.
+// landmarks, then the ICP markers (+ landmarks as above). With input.initial_s (a
+// resume) the fit starts there and runs only the last two stages (landmarks, then ICP). Throws
+// std::invalid_argument for unusable input (no tets, markers outside the template, one or two
+// attachments or attachments on one line; without attachments: fewer than 4 markers or markers on
+// one plane, landmarks whose best fit is a mirror image). Every accepted step lowers its stage's
+// objective, ICP markers counted by their distance to the surface (closest points re-found), so a
+// stage that converges, stalls or reaches its iteration cap ends on its best iterate, and on cancel
+// or divergence the fit returns its last accepted one, never a failed one.
 FitResult fit_template(const FitInput& input, const FitSettings& settings,
                        const std::function<void(const FitProgress&)>& progress = {},
                        const std::atomic<bool>* cancel = nullptr);

@@ -108,26 +108,29 @@ LineMinimum brent_minimize(const LineFunction& f, double a, double b, const Bren
   return out;
 }
 
-LineSearchResult line_search_step(const LineFunction& f, double current_value,
+LineSearchResult line_search_step(const LineFunction& f, double current_value, double first_step,
                                   const BrentOptions& options) {
   if (options.max_evaluations < 2)
     throw std::invalid_argument("line search: needs at least 2 evaluations");
+  if (!(first_step > 0.0 && first_step <= 1.0))
+    throw std::invalid_argument("line search: the first step must be in (0, 1]");
   LineSearchResult out;
   CountedFunction eval(f);
-  const double full = eval(1.0);
-  if (full < current_value) {
-    out.minimum = {1.0, full, 1, true};
+  const double first = eval(first_step);
+  if (first < current_value) {
+    out.minimum = {first_step, first, 1, true};
     out.full_step = true;
     out.decreased = true;
     return out;
   }
   BrentOptions rest = options;
   rest.max_evaluations = options.max_evaluations - 1;
-  out.minimum = brent_minimize(f, 0.0, 1.0, rest);
+  rest.absolute_tolerance = options.absolute_tolerance * first_step;
+  out.minimum = brent_minimize(f, 0.0, first_step, rest);
   out.minimum.evaluations += 1;
-  if (full < out.minimum.value) {
-    out.minimum.eta = 1.0;
-    out.minimum.value = full;
+  if (first < out.minimum.value) {
+    out.minimum.eta = first_step;
+    out.minimum.value = first;
   }
   out.decreased = out.minimum.value < current_value;
   return out;

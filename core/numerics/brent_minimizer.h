@@ -31,16 +31,18 @@ LineMinimum brent_minimize(const LineFunction& f, double a, double b,
 
 struct LineSearchResult {
   LineMinimum minimum;
-  bool full_step = false;  // eta = 1 was accepted without a search
+  bool full_step = false;  // eta = first_step was accepted without a search
   bool decreased = false;  // minimum.value < the current objective
 };
 
-// docs/design.md "Line-search policy": evaluate eta = 1 and accept it whenever it lowers the
-// objective below `current_value` (no sufficient-decrease test: that made late iterations much
-// slower); only otherwise run Brent on (0, 1). f may cache the equilibria it computes: the result
-// says which eta to keep. When nothing decreases, the best eta found is still returned with
-// decreased = false (the caller stops: the step is too small to make progress).
+// docs/design.md "Line-search policy": evaluate eta = first_step and accept it whenever it lowers
+// the objective below `current_value` (no sufficient-decrease test: that made late iterations
+// much slower); only otherwise run Brent on (0, first_step), with the tolerances on eta scaled by
+// first_step. f may cache the equilibria it computes: the result says which eta to keep. When
+// nothing decreases, the best eta found is still returned with decreased = false (the caller
+// stops: the step is too small to make progress). Throws std::invalid_argument unless
+// 0 < first_step <= 1.
 LineSearchResult line_search_step(const LineFunction& f, double current_value,
-                                  const BrentOptions& options = {});
+                                  double first_step = 1.0, const BrentOptions& options = {});
 
 }  // namespace pf

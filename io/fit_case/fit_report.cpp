@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <ostream>
 
@@ -65,6 +66,17 @@ ordered_json quality_json(const TetQuality& quality) {
           {"volume_ml", quality.total_volume / 1000.0}};
 }
 
+// How many factorizations the line search's equilibria took: the cost of a line-search
+// evaluation, which the fit's step policy is meant to keep near one.
+ordered_json factorization_summary(std::vector<int> factorizations) {
+  ordered_json summary = {{"count", factorizations.size()}};
+  if (factorizations.empty()) return summary;
+  std::sort(factorizations.begin(), factorizations.end());
+  summary["median_factorizations"] = factorizations[factorizations.size() / 2];
+  summary["max_factorizations"] = factorizations.back();
+  return summary;
+}
+
 }  // namespace
 
 std::string fit_status(const FitResult& result) {
@@ -92,6 +104,10 @@ std::string fit_report_json(const FitRun& run) {
     stages.push_back({{"stage", stage}, {"iterations", iterations}, {"seconds", seconds}});
   }
   report["stages"] = stages;
+  ordered_json phases;
+  for (const auto& [phase, seconds] : result.phase_seconds) phases[phase] = seconds;
+  report["phase_seconds"] = phases;
+  report["line_search_equilibria"] = factorization_summary(result.line_search_factorizations);
   const MeshingReport& meshing = input.meshing;
   report["mesh"] = {{"vertices", tets.vertices.rows()},
                     {"tets", tets.tets.rows()},

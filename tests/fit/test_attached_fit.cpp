@@ -29,11 +29,11 @@ void print_fit(const char* name, const FitResult& r) {
               r.stop_reason.c_str(), r.clamp_events);
   for (const FitIteration& i : r.log)
     std::printf(
-        "    %-28s %2d objective %.6g (relinearized %.6g) eta %.3f evals %d clamped %d ICP max "
+        "    %-28s %2d objective %.6g eta %.3f evals %d clamped %d ICP max "
         "%.3f LM max %.3f att max %.3f (%.2f s)\n",
-        i.stage.c_str(), i.iteration, i.objective, i.relinearized_objective, i.eta,
-        i.line_search_evaluations, i.clamped_tets, i.errors.max(i.errors.icp),
-        i.errors.max(i.errors.landmarks), i.errors.max(i.errors.attachments), i.seconds);
+        i.stage.c_str(), i.iteration, i.objective, i.eta, i.line_search_evaluations, i.clamped_tets,
+        i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks),
+        i.errors.max(i.errors.attachments), i.seconds);
   for (const auto& [stage, seconds] : r.stage_seconds)
     std::printf("  stage %-28s %.2f s\n", stage.c_str(), seconds);
   const MarkerErrors& e = r.after;

@@ -23,11 +23,10 @@ void print_fit(const char* name, const FitResult& r) {
   std::printf("%s: %zu iterations, stop: %s\n", name, r.log.size(), r.stop_reason.c_str());
   for (const FitIteration& i : r.log)
     std::printf(
-        "    %-24s %2d objective %.6g (relinearized %.6g) eta %.3f evals %d clamped %d ICP mean "
+        "    %-24s %2d objective %.6g eta %.3f evals %d clamped %d ICP mean "
         "%.3f max %.3f LM max %.3f\n",
-        i.stage.c_str(), i.iteration, i.objective, i.relinearized_objective, i.eta,
-        i.line_search_evaluations, i.clamped_tets, i.errors.mean(i.errors.icp),
-        i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks));
+        i.stage.c_str(), i.iteration, i.objective, i.eta, i.line_search_evaluations, i.clamped_tets,
+        i.errors.mean(i.errors.icp), i.errors.max(i.errors.icp), i.errors.max(i.errors.landmarks));
   const MarkerErrors& b = r.before;
   const MarkerErrors& e = r.after;
   std::printf("  before (similarity alignment): ICP %.3f/%.3f mm, landmarks %.3f/%.3f mm\n",
@@ -89,6 +88,23 @@ TEST(UnattachedFit, TurnsASphereIntoAKidneyWithoutDriftOrSpin) {
               mean);
   EXPECT_LT(mean, 0.25);
   expect_no_drift_or_spin();
+}
+
+// The line search judges the stage's own objective, ICP closest points re-found, so no accepted
+// iterate may be worse than the one before it in its stage (issue 14: it oscillated), and the
+// equilibria it solves start near their answer.
+TEST(UnattachedFit, EveryAcceptedStepLowersItsStagesObjective) {
+  const FitResult& r = kidney_fit();
+  ASSERT_GE(r.log.size(), 2u);
+  for (std::size_t i = 1; i < r.log.size(); ++i)
+    if (r.log[i].stage == r.log[i - 1].stage) {
+      EXPECT_LT(r.log[i].objective, r.log[i - 1].objective)
+          << r.log[i].stage << " iteration " << r.log[i].iteration;
+    }
+  std::vector<int> factorizations = r.line_search_factorizations;
+  ASSERT_FALSE(factorizations.empty());
+  std::sort(factorizations.begin(), factorizations.end());
+  EXPECT_LE(factorizations[factorizations.size() / 2], 5);
 }
 
 FitInput rigidly_moved(const FitInput& input, const RigidMotion& m) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 namespace pf {
 namespace {
@@ -106,6 +107,26 @@ TEST(LineSearchStep, SearchesWhenTheFullStepFails) {
   EXPECT_TRUE(result.decreased);
   EXPECT_LE(result.minimum.eta, 0.6);
   EXPECT_GT(result.minimum.eta, 0.55);
+}
+
+TEST(LineSearchStep, TriesTheGivenFirstStepAndSearchesBelowIt) {
+  std::vector<double> etas;
+  const auto f = [&](double t) {
+    etas.push_back(t);
+    return (t - 0.05) * (t - 0.05) + 0.5;
+  };
+  // 0.2 does not lower the objective below f(0) = 0.5025: the search stays inside (0, 0.2).
+  const LineSearchResult result = line_search_step(f, 0.5025, 0.2);
+  EXPECT_EQ(etas.front(), 0.2);
+  EXPECT_TRUE(result.decreased);
+  EXPECT_NEAR(result.minimum.eta, 0.05, 2e-3 * 0.2);
+  for (const double eta : etas) EXPECT_LE(eta, 0.2);
+  etas.clear();
+  // A first step that decreases is taken at once.
+  EXPECT_EQ(line_search_step(f, 0.6, 0.1).minimum.eta, 0.1);
+  EXPECT_EQ(etas.size(), 1u);
+  EXPECT_THROW(line_search_step(f, 0.6, 0.0), std::invalid_argument);
+  EXPECT_THROW(line_search_step(f, 0.6, 1.5), std::invalid_argument);
 }
 
 TEST(LineSearchStep, ReportsNoDecreaseForAnAscentDirection) {
