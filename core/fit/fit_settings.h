@@ -19,9 +19,9 @@ struct FitSettings {
   // A stage has converged when one iteration lowers its objective by less than this fraction
   // of the stage's first objective (100x looser for the guiding stages before the last).
   double stage_relative_decrease_stop = 1e-5;
-  // A stage has also converged when its relinearized objective has not fallen below its best by
-  // stall_relative_decrease of it for stall_iterations iterations in a row (markers on a voxel
-  // staircase: the fit circles at the data's accuracy); it then returns its best iterate.
+  // A stage has also converged when each of stall_iterations iterations in a row lowered its
+  // objective by less than stall_relative_decrease of it (markers on a voxel staircase: the fit
+  // creeps at the data's accuracy).
   int stall_iterations = 4;
   double stall_relative_decrease = 1e-3;
   double fp_eigenvalue_floor = 0.01;
