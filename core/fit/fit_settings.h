@@ -11,6 +11,12 @@ struct FitSettings {
   double youngs_modulus = 1.0;
   double poisson_ratio = 0.45;
   // Stages: attachments only (constant s first), + landmarks, then attachments + ICP markers.
+  // The landmark stage before the ICP stage (when there are both) meets the landmarks exactly;
+  // landmarks placed only approximately (extreme points, poles: a few mm to 2 cm apart between
+  // template and scan) are better left to the ICP stage: meeting them exactly moved a real
+  // kidney's surface 7 mm (mean) off its ICP markers, which the ICP stage did not recover
+  // (docs/design.md "Stages").
+  bool landmark_stage = true;
   bool keep_landmarks_in_icp_stage = true;    // the paper drops them; keeping costs nothing
   double landmark_weight_in_icp_stage = 0.1;  // relative to alpha when kept
   int max_iterations_per_stage = 20;

@@ -185,16 +185,15 @@ class TemplateFit {
                         : Stage{"attachments", false, 0.0, false, true};
     // A resume keeps the landmarks' guidance before the ICP markers take over (an early
     // iterate may still be far from the markers), but skips the stages that would undo it.
+    const bool landmark_stage = has_landmarks && has_icp && settings_.landmark_stage;
     if (resume) {
-      if (has_landmarks && has_icp)
-        return {{"attachments + landmarks", false, weights_.alpha, false}, last};
+      if (landmark_stage) return {{"attachments + landmarks", false, weights_.alpha, false}, last};
       return {last};
     }
     std::vector<Stage> all{
         {"uniform plastic strain", true, has_landmarks ? weights_.alpha : 0.0, false}};
     if (has_landmarks || has_icp) all.push_back({"attachments", false, 0.0, false});
-    if (has_landmarks && has_icp)
-      all.push_back({"attachments + landmarks", false, weights_.alpha, false});
+    if (landmark_stage) all.push_back({"attachments + landmarks", false, weights_.alpha, false});
     all.push_back(last);
     return all;
   }
@@ -214,7 +213,8 @@ class TemplateFit {
     if (!resume)
       all.push_back(
           {"uniform plastic strain", true, has_landmarks ? weights_.alpha : 0.0, has_icp});
-    if (has_landmarks && has_icp) all.push_back({"landmarks", false, weights_.alpha, false});
+    if (has_landmarks && has_icp && settings_.landmark_stage)
+      all.push_back({"landmarks", false, weights_.alpha, false});
     all.push_back(last);
     return all;
   }

@@ -19,6 +19,7 @@ void for_each_setting(Settings& s, Visit&& visit) {
   visit("attachment_stiffness", s.attachment_stiffness);
   visit("youngs_modulus", s.youngs_modulus);
   visit("poisson_ratio", s.poisson_ratio);
+  visit("landmark_stage", s.landmark_stage);
   visit("keep_landmarks_in_icp_stage", s.keep_landmarks_in_icp_stage);
   visit("landmark_weight_in_icp_stage", s.landmark_weight_in_icp_stage);
   visit("max_iterations_per_stage", s.max_iterations_per_stage);

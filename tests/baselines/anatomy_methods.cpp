@@ -64,11 +64,12 @@ MethodRun run_deformation(const std::string& method, const MethodStart& start) {
   return run;
 }
 
-MethodRun run_plasticfit(const MethodStart& start, const FitSettings& settings) {
+MethodRun run_plasticfit(const std::string& method, const MethodStart& start,
+                         const FitSettings& settings) {
   const Stopwatch watch;
   const FitResult result = fit_template(start.input, settings);
   const Vertices x = Eigen::Map<const Vertices>(result.x.data(), result.x.size() / 3, 3);
-  MethodRun run{"plasticfit", result_surface(start.input, result.x), watch.seconds(),
+  MethodRun run{method, result_surface(start.input, result.x), watch.seconds(),
                 tet_quality(x, start.input.tet_mesh.tets).min_dihedral_degrees,
                 std::to_string(result.log.size()) + " iterations, " + result.stop_reason};
   return run;
@@ -77,8 +78,8 @@ MethodRun run_plasticfit(const MethodStart& start, const FitSettings& settings) 
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {"similarity", "harmonic", "biharmonic", "nicp",
-                                                 "plasticfit"};
+  static const std::vector<std::string> names = {"similarity", "harmonic",   "biharmonic",
+                                                 "nicp",       "plasticfit", "plasticfit-icp"};
   return names;
 }
 
@@ -107,7 +108,14 @@ MethodRun run_method(const std::string& method, const MethodStart& start,
   }
   if (method == "harmonic" || method == "biharmonic" || method == "nicp")
     return run_deformation(method, start);
-  if (method == "plasticfit") return run_plasticfit(start, settings);
+  if (method == "plasticfit") return run_plasticfit(method, start, settings);
+  // The same fit without its landmark stage (FitSettings::landmark_stage): the landmarks only
+  // guide the uniform stage and stay in the ICP stage at its low weight.
+  if (method == "plasticfit-icp") {
+    FitSettings icp_first = settings;
+    icp_first.landmark_stage = false;
+    return run_plasticfit(method, start, icp_first);
+  }
   throw std::invalid_argument("unknown method '" + method + "'");
 }
 

@@ -8,7 +8,8 @@
 //                           [--method harmonic,plasticfit,...]
 // Cases: synthetic-kidney, kidney-mr, kidney-ct, brain, each also "<case>-moved". Layouts:
 // slices-faces, slices-centres, sparse-faces, sparse-centres (synthetic: known-300). Methods:
-// similarity, harmonic, biharmonic, nicp, plasticfit. Default: all.
+// similarity, harmonic, biharmonic, nicp, plasticfit, plasticfit-icp (no landmark stage).
+// Default: all.
 #include "core/numerics/openblas_kernels.h"
 #include "core/numerics/stopwatch.h"
 #include "tests/baselines/anatomy_cases.h"

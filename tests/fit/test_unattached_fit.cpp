@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace pf {
 namespace {
@@ -105,6 +107,21 @@ TEST(UnattachedFit, EveryAcceptedStepLowersItsStagesObjective) {
   ASSERT_FALSE(factorizations.empty());
   std::sort(factorizations.begin(), factorizations.end());
   EXPECT_LE(factorizations[factorizations.size() / 2], 5);
+}
+
+// Without the landmark stage the landmarks guide only the uniform stage and stay in the ICP
+// stage at their low weight: no iteration meets them on their own.
+TEST(UnattachedFit, WithoutTheLandmarkStageGoesFromTheUniformStageToTheICPMarkers) {
+  FitSettings settings;
+  settings.landmark_stage = false;
+  settings.max_iterations_per_stage = 3;
+  const FitResult r = fit_template(kidney().input, settings);
+  ASSERT_FALSE(r.log.empty());
+  std::vector<std::string> stages;
+  for (const FitIteration& i : r.log)
+    if (stages.empty() || stages.back() != i.stage) stages.push_back(i.stage);
+  EXPECT_EQ(stages, (std::vector<std::string>{"uniform plastic strain", "ICP markers"}));
+  EXPECT_LT(r.after.mean(r.after.icp), r.before.mean(r.before.icp));
 }
 
 FitInput rigidly_moved(const FitInput& input, const RigidMotion& m) {

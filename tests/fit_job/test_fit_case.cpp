@@ -49,6 +49,7 @@ TEST(FitCaseFolder, ReadsTemplateMarkersAndSettings) {
   write_text(dir / "attachments.csv", kAttachments);
   write_text(dir / "plasticfit.json",
              R"({"max_iterations_per_stage": 7, "keep_landmarks_in_icp_stage": false,
+                 "landmark_stage": false,
                  "alpha": 500, "icp_max_error_stop": 0.25, "stall_iterations": 6,
                  "stall_relative_decrease": 0.01})");
   const FitCase c = read_fit_case(dir.string());
@@ -63,6 +64,7 @@ TEST(FitCaseFolder, ReadsTemplateMarkersAndSettings) {
   EXPECT_EQ(c.markers.attachments[0].target, Eigen::Vector3d(-1, 0, 0));
   EXPECT_EQ(c.settings.max_iterations_per_stage, 7);
   EXPECT_FALSE(c.settings.keep_landmarks_in_icp_stage);
+  EXPECT_FALSE(c.settings.landmark_stage);
   EXPECT_EQ(c.settings.alpha, 500.0);
   EXPECT_EQ(c.settings.icp_max_error_stop, 0.25);
   EXPECT_EQ(c.settings.stall_iterations, 6);

@@ -25,6 +25,7 @@ Project project_in(const fs::path& dir) {
   biceps.settings.max_iterations_per_stage = 7;
   biceps.settings.alpha = 2500.5;
   biceps.settings.keep_landmarks_in_icp_stage = false;
+  biceps.settings.landmark_stage = false;
   biceps.result = {write_text(dir / "results" / "biceps" / "result.obj", "o"),
                    write_text(dir / "results" / "biceps" / "result.vtu", "v"),
                    write_text(dir / "results" / "biceps" / "report.json", "{}")};
@@ -87,6 +88,7 @@ void expect_same_project(const Project& a, const Project& b) {
     EXPECT_EQ(x.settings.max_iterations_per_stage, y.settings.max_iterations_per_stage);
     EXPECT_EQ(x.settings.alpha, y.settings.alpha);
     EXPECT_EQ(x.settings.keep_landmarks_in_icp_stage, y.settings.keep_landmarks_in_icp_stage);
+    EXPECT_EQ(x.settings.landmark_stage, y.settings.landmark_stage);
     EXPECT_EQ(x.result.surface, y.result.surface);
     EXPECT_EQ(x.result.tet_mesh, y.result.tet_mesh);
     EXPECT_EQ(x.result.report, y.result.report);
