@@ -2,6 +2,7 @@
 
 #include "app/fit_job/fit_outputs.h"
 #include "io/file_error.h"
+#include "core/geometry/embedded_surface.h"
 #include "io/mesh/mesh_io.h"
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,11 @@ namespace pf {
 namespace {
 
 using nlohmann::json;
+
+// A remeshed template's own surface may lie a little outside its tets (the fit carries those
+// vertices by offsets); a surface farther out than this fraction of its size belongs to another
+// result.
+constexpr double kMaxSurfaceGap = 0.05;
 
 // The per-marker errors of one kind ("landmarks", "icp", "attachments") as report.json lists
 // them; null (fewer errors than markers) reads as NaN.
@@ -66,9 +72,6 @@ FitOutcome read_fit_outcome(const OrganResult& files) {
   Mesh tets = read_mesh(files.tet_mesh);
   if (!tets.has_tets()) throw FileError(files.tet_mesh, "holds no tets: not a fit result");
   const Mesh surface = read_mesh(files.surface);
-  if (surface.triangles.size() > 0 && surface.triangles.maxCoeff() >= tets.vertices.rows())
-    throw FileError(files.surface, "is not the surface of " + files.tet_mesh +
-                                       " (it has more vertices than the tets)");
   auto result = std::make_shared<FitResult>();
   result->x = Eigen::Map<const Eigen::VectorXd>(tets.vertices.data(), tets.vertices.size());
   // A separation's result (moved, not fitted) has no strains: then none are shown.
@@ -82,10 +85,19 @@ FitOutcome read_fit_outcome(const OrganResult& files) {
   auto input = std::make_shared<FitInput>();
   tets.cell_data.clear();
   tets.point_data.clear();
-  tets.triangles = surface.triangles;
-  tets.uvs = surface.uvs;
-  tets.uv_triangles = surface.uv_triangles;
   input->tet_mesh = std::move(tets);
+  // The stored shapes are the result: embedded in the result's tets, the surface comes back as
+  // it was written at x = those tets' positions (it is the template's own surface, which the
+  // tets may only approximate when the template was remeshed).
+  try {
+    input->surface = embed_surface(surface, input->tet_mesh);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(files.surface,
+                    std::string("cannot be embedded in ") + files.tet_mesh + ": " + e.what());
+  }
+  if (input->surface.max_snap_distance > kMaxSurfaceGap * bounding_box_diagonal(surface.vertices))
+    throw FileError(files.surface,
+                    "is not the surface of " + files.tet_mesh + " (it lies outside the tets)");
   FitOutcome outcome;
   outcome.input = std::move(input);
   outcome.result = std::move(result);
