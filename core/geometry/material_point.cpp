@@ -2,6 +2,7 @@
 
 #include "core/geometry/aabb_tree.h"
 #include "core/geometry/tet_boundary.h"
+#include "core/geometry/triangle_closest_point.h"
 
 #include <Eigen/LU>
 
@@ -23,39 +24,6 @@ Eigen::AlignedBox3d box_of(const Vertices& vertices, const int* indices, int cou
   Eigen::AlignedBox3d box;
   for (int k = 0; k < count; ++k) box.extend(vertices.row(indices[k]).transpose());
   return box;
-}
-
-// Barycentric coordinates (of a, b, c) of the point of triangle abc closest to p
-// (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closest_point_barycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                          const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {1.0, 0.0, 0.0};
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return {0.0, 1.0, 0.0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return {1.0 - v, v, 0.0};
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return {0.0, 0.0, 1.0};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return {1.0 - w, 0.0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0.0, 1.0 - w, w};
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {1.0 - v - w, v, w};
 }
 
 }  // namespace
@@ -157,12 +125,12 @@ Embedding MaterialPointEmbedder::snap_to_boundary(const Eigen::Vector3d& p) cons
   const auto [triangle, squared_distance] = m.triangle_tree.nearest(p, [&](int i) {
     const Eigen::Vector3d a = m.triangle_point(i, 0), b = m.triangle_point(i, 1),
                           c = m.triangle_point(i, 2);
-    const Eigen::Vector3d w = closest_point_barycentric(p, a, b, c);
-    return (w[0] * a + w[1] * b + w[2] * c - p).squaredNorm();
+    return (closest_point_on_triangle(p, a, b, c).point - p).squaredNorm();
   });
   const Eigen::Vector3d w =
-      closest_point_barycentric(p, m.triangle_point(triangle, 0), m.triangle_point(triangle, 1),
-                                m.triangle_point(triangle, 2));
+      closest_point_on_triangle(p, m.triangle_point(triangle, 0), m.triangle_point(triangle, 1),
+                                m.triangle_point(triangle, 2))
+          .barycentric;
   Embedding result;
   result.point.tet = m.boundary[triangle].tet;
   for (int k = 0; k < 3; ++k) result.point.weights[m.triangle_corners[triangle][k]] = w[k];
