@@ -6,13 +6,19 @@
 namespace pf {
 namespace {
 
-TEST(WindowLevel, AutoSpansThe1stTo99thPercentile) {
+// 10 000 voxels with intensities spread uniformly over 0..999.
+Volume uniform_volume() {
   Volume volume;
   volume.size = {100, 10, 10};
   volume.voxels.resize(10000);
   for (std::size_t i = 0; i < volume.voxels.size(); ++i)
-    volume.voxels[i] = static_cast<float>(i % 1000);  // uniform 0..999
-  volume.voxels[0] = 1e6f;                            // one outlier must not widen the window
+    volume.voxels[i] = static_cast<float>(i % 1000);
+  return volume;
+}
+
+TEST(WindowLevel, AutoSpansThe1stTo99thPercentile) {
+  Volume volume = uniform_volume();
+  volume.voxels[0] = 1e6f;  // one outlier must not widen the window
   const WindowLevel wl = percentile_window_level(volume);
   EXPECT_NEAR(wl.level, 0.5 * (10 + 989), 2.0);
   EXPECT_NEAR(wl.window, 989 - 10, 4.0);
@@ -30,11 +36,7 @@ TEST(WindowLevel, CtPresetsAreTheStandardWindows) {
 }
 
 TEST(WindowLevel, MrPresetsArePercentileWindowsOfTheScan) {
-  Volume volume;
-  volume.size = {100, 10, 10};
-  volume.voxels.resize(10000);
-  for (std::size_t i = 0; i < volume.voxels.size(); ++i)
-    volume.voxels[i] = static_cast<float>(i % 1000);  // uniform 0..999
+  const Volume volume = uniform_volume();
   const auto& presets = mr_window_level_presets();
   ASSERT_EQ(presets.size(), 2u);
   EXPECT_EQ(presets[1].name, "MR tight");

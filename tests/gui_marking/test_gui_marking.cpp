@@ -37,6 +37,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <initializer_list>
 #include <memory>
 #include <set>
 
@@ -349,12 +350,8 @@ class GuiMarkingTest : public QObject {
 
   void marker_list_selects_renames_locks_deletes_and_jumps() {
     const int organ = tools()->activeOrgan();
-    tools()->setTool(MarkingTool::Icp);
-    SliceView* axial = slice(SliceOrientation::Axial);
+    SliceView* axial = clickIcpMarkersInTheAxialView({{-40, 0}, {0, 30}, {45, -20}});
     QWidget* area = axial->renderArea();
-    const QPoint centre(area->width() / 2, area->height() / 2);
-    for (const QPoint& offset : {QPoint(-40, 0), QPoint(0, 30), QPoint(45, -20)})
-      left_click(area, centre + offset);
     const auto& icp = document()->markers(organ, MarkerKind::icp);
     QCOMPARE(icp.size(), std::size_t(3));
     MarkerListDock* dock = window_->marking()->dock();
@@ -422,12 +419,8 @@ class GuiMarkingTest : public QObject {
 
   void del_deletes_the_selected_marker_from_a_view_and_from_the_list() {
     const int organ = tools()->activeOrgan();
-    tools()->setTool(MarkingTool::Icp);
-    SliceView* axial = slice(SliceOrientation::Axial);
+    SliceView* axial = clickIcpMarkersInTheAxialView({{-40, 0}, {0, 30}, {45, -20}});
     QWidget* area = axial->renderArea();
-    const QPoint centre(area->width() / 2, area->height() / 2);
-    for (const QPoint& offset : {QPoint(-40, 0), QPoint(0, 30), QPoint(45, -20)})
-      left_click(area, centre + offset);
     const auto& icp = document()->markers(organ, MarkerKind::icp);
     QCOMPARE(icp.size(), std::size_t(3));
     const MarkerId picked = icp[1].id;
@@ -452,12 +445,7 @@ class GuiMarkingTest : public QObject {
 
   void fit_errors_are_sortable_and_the_worst_is_highlighted() {
     const int organ = tools()->activeOrgan();
-    tools()->setTool(MarkingTool::Icp);
-    SliceView* axial = slice(SliceOrientation::Axial);
-    QWidget* area = axial->renderArea();
-    const QPoint centre(area->width() / 2, area->height() / 2);
-    for (const QPoint& offset : {QPoint(-50, 0), QPoint(0, 40), QPoint(50, -30)})
-      left_click(area, centre + offset);
+    SliceView* axial = clickIcpMarkersInTheAxialView({{-50, 0}, {0, 40}, {50, -30}});
     document()->setSelection({});
     const auto& icp = document()->markers(organ, MarkerKind::icp);
     document()->setMarkerErrors(organ, MarkerKind::icp, {0.4, 2.75, 1.1});
@@ -673,6 +661,16 @@ class GuiMarkingTest : public QObject {
   }
 
  private:
+  // Clicks ICP markers at these offsets (pixels) from the centre of the axial view.
+  SliceView* clickIcpMarkersInTheAxialView(std::initializer_list<QPoint> offsets) {
+    tools()->setTool(MarkingTool::Icp);
+    SliceView* axial = slice(SliceOrientation::Axial);
+    QWidget* area = axial->renderArea();
+    const QPoint centre(area->width() / 2, area->height() / 2);
+    for (const QPoint& offset : offsets) left_click(area, centre + offset);
+    return axial;
+  }
+
   // Presses `button` of the message box the app shows (it runs modally).
   static void answer(QMessageBox::StandardButton button) {
     QTRY_VERIFY(qobject_cast<QMessageBox*>(QApplication::activeModalWidget()) != nullptr);
